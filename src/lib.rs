@@ -1,0 +1,8 @@
+//! Fanuc AM100iB (ARC Mate 100iB) as an FMI 2.0 co-simulation FMU.
+//!
+//! - [`robot`]: physics only (parameters, kinematics, dynamics, drive train).
+//! - [`sim`]: the integrated state and the fixed-step integrator to exact end times.
+//! - [`variables`]: the variable table types.
+//! - [`fmi2`]: the generic FMI 2.0 layer, joined to a model by [`fmi2::FmuModel`].
+pub mod fmi2;
+pub mod variables;

@@ -1,0 +1,122 @@
+//! The variable table: the one description of every FMI variable of an FMU.
+//!
+//! Both the C API (which value references exist, which may be set in which state)
+//! and the generated `modelDescription.xml` are driven by a `Vec<Variable>` built by
+//! the model (see [`crate::fmi2::FmuModel::variables`]). Nothing about a variable is
+//! written down twice.
+
+/// FMI 2.0 base type of a scalar variable.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Hash)]
+pub enum VarType {
+    Real,
+    Integer,
+    Boolean,
+}
+
+/// FMI 2.0 causality.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Hash)]
+pub enum Causality {
+    Parameter,
+    CalculatedParameter,
+    Input,
+    Output,
+    Local,
+    Independent,
+}
+
+/// FMI 2.0 variability.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Hash)]
+pub enum Variability {
+    Constant,
+    Fixed,
+    Tunable,
+    Discrete,
+    Continuous,
+}
+
+/// FMI 2.0 `initial` attribute; `None` in [`Variable::initial`] means "not written"
+/// (the default of the standard for that causality/variability pair applies).
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Hash)]
+pub enum Initial {
+    Exact,
+    Approx,
+    Calculated,
+}
+
+/// A physical unit with its optional display unit (FMI `Unit` / `DisplayUnit`).
+/// `display_factor` and `display_offset` follow FMI: display = factor * value + offset.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Unit {
+    pub name: &'static str,
+    /// SI base-unit exponents (kg, m, s, A, K, mol, cd, rad) for `<BaseUnit>`.
+    pub base: BaseUnit,
+    pub display: Option<DisplayUnit>,
+}
+
+#[derive(Debug, Clone, Copy, PartialEq, Default)]
+pub struct BaseUnit {
+    pub kg: i32,
+    pub m: i32,
+    pub s: i32,
+    pub a: i32,
+    pub rad: i32,
+}
+
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct DisplayUnit {
+    pub name: &'static str,
+    pub factor: f64,
+    pub offset: f64,
+}
+
+/// The start value of a variable, of its type.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub enum Start {
+    Real(f64),
+    Integer(i32),
+    Boolean(bool),
+}
+
+/// One scalar variable of the FMU.
+#[derive(Debug, Clone, PartialEq)]
+pub struct Variable {
+    /// Structured name (`drive[1].torque`), unique.
+    pub name: String,
+    /// Value reference, unique across all types.
+    pub value_reference: u32,
+    pub var_type: VarType,
+    pub causality: Causality,
+    pub variability: Variability,
+    pub initial: Option<Initial>,
+    /// `None` for dimensionless variables, Integers and Booleans.
+    pub unit: Option<Unit>,
+    pub description: String,
+    /// Written to the modelDescription; required for inputs, parameters and `initial="exact"`.
+    pub start: Option<Start>,
+    /// For outputs: the value references of the inputs this output depends on
+    /// directly (feed-through). Empty: depends on no input (only on the state).
+    pub input_dependencies: Vec<u32>,
+    /// Lower and upper bound written as `min` / `max` (Real only); the model
+    /// refuses values outside them.
+    pub min: Option<f64>,
+    pub max: Option<f64>,
+}
+
+impl Variable {
+    /// True when the FMI 2.0 rules let a master call `fmi2Set*` on this variable
+    /// before `fmi2ExitInitializationMode` (Instantiated and InitializationMode).
+    pub fn settable_before_init(&self) -> bool {
+        match self.causality {
+            Causality::Input | Causality::Parameter => self.variability != Variability::Constant,
+            _ => matches!(self.initial, Some(Initial::Exact) | Some(Initial::Approx))
+                && self.variability != Variability::Constant,
+        }
+    }
+
+    /// True when `fmi2Set*` is allowed on this variable in StepComplete (between steps):
+    /// inputs and tunable parameters only.
+    pub fn settable_during_step(&self) -> bool {
+        self.causality == Causality::Input
+            || (self.causality == Causality::Parameter && self.variability == Variability::Tunable)
+    }
+}

@@ -4,5 +4,7 @@
 //! - [`sim`]: the integrated state and the fixed-step integrator to exact end times.
 //! - [`variables`]: the variable table types.
 //! - [`fmi2`]: the generic FMI 2.0 layer, joined to a model by [`fmi2::FmuModel`].
+//! - [`model_description`]: `modelDescription.xml` rendered from the variable table.
 pub mod fmi2;
+pub mod model_description;
 pub mod variables;

@@ -1,0 +1,1 @@
+//! modelDescription.xml rendered from the variable table (owned by the packaging work).

@@ -7,4 +7,5 @@
 //! - [`model_description`]: `modelDescription.xml` rendered from the variable table.
 pub mod fmi2;
 pub mod model_description;
+pub mod robot;
 pub mod variables;

@@ -1,0 +1,86 @@
+//! The robot as the dynamics algorithms see it, precomputed from [`RobotParams`].
+//!
+//! Building a [`DynamicModel`] once per parameter set moves everything that does not
+//! depend on the state out of the hot path: the payload is merged into link 6, each
+//! link's inertia is shifted to its frame origin, and the rotor inertias are reflected
+//! through the gears (`N^2 Jm`, the "armature" of Pinocchio and MuJoCo).
+
+use super::joints::{JointAxis, JOINT_AXES};
+use super::kinematics::FLANGE_ROTATION;
+use super::params::{Inertial, RobotParams};
+use super::{Mat3, Vec3, Vec6, N_JOINTS};
+
+/// Mass properties of one link about its frame origin, in its frame.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Body {
+    pub mass: f64,
+    /// First moment of mass `m c` (kg.m).
+    pub first_moment: Vec3,
+    /// Rotational inertia about the frame origin (kg.m2).
+    pub inertia: Mat3,
+}
+
+impl Body {
+    /// A body from its mass, centre of mass and inertia about the centre of mass,
+    /// expressed in a frame rotated by `rotation` relative to the link frame.
+    pub fn from_inertial(inertial: &Inertial, rotation: &Mat3) -> Body {
+        let c = rotation * inertial.com;
+        let i_com = rotation * inertial.inertia.matrix() * rotation.transpose();
+        let m = inertial.mass;
+        // Parallel axis theorem: I_o = I_c + m (|c|^2 1 - c c^T).
+        let inertia = i_com + (Mat3::identity() * c.norm_squared() - c * c.transpose()) * m;
+        Body { mass: m, first_moment: c * m, inertia }
+    }
+
+    pub fn merged(&self, other: &Body) -> Body {
+        Body {
+            mass: self.mass + other.mass,
+            first_moment: self.first_moment + other.first_moment,
+            inertia: self.inertia + other.inertia,
+        }
+    }
+}
+
+/// Everything the rigid-body algorithms need, in link frames.
+#[derive(Debug, Clone, PartialEq)]
+pub struct DynamicModel {
+    /// Origin of joint i in the frame of link i-1.
+    pub offsets: [Vec3; N_JOINTS],
+    pub axes: [JointAxis; N_JOINTS],
+    /// Link 6 includes the payload.
+    pub bodies: [Body; N_JOINTS],
+    /// Reflected rotor inertia `N^2 Jm` on each physical joint (kg.m2).
+    pub armature: Vec6,
+    /// Gravitational acceleration in WORLD (m/s2).
+    pub gravity: Vec3,
+}
+
+/// The rotation of each link frame relative to its parent for one set of joint angles;
+/// computed once and shared by the algorithms of one evaluation.
+#[derive(Debug, Clone, Copy)]
+pub struct JointRotations(pub [Mat3; N_JOINTS]);
+
+impl DynamicModel {
+    pub fn new(params: &RobotParams) -> Self {
+        let mut bodies: [Body; N_JOINTS] =
+            std::array::from_fn(|i| Body::from_inertial(&params.links[i], &Mat3::identity()));
+        let payload = Body::from_inertial(&params.payload, &FLANGE_ROTATION);
+        bodies[N_JOINTS - 1] = bodies[N_JOINTS - 1].merged(&payload);
+        DynamicModel {
+            offsets: params.joint_origins,
+            axes: JOINT_AXES,
+            bodies,
+            armature: Vec6::from_fn(|i, _| {
+                let d = &params.drives[i];
+                d.ratio * d.ratio * d.rotor_inertia
+            }),
+            gravity: params.gravity,
+        }
+    }
+
+    /// Joint rotations for physical angles `theta` (rad).
+    #[inline]
+    pub fn rotations(&self, theta: &Vec6) -> JointRotations {
+        JointRotations(std::array::from_fn(|i| self.axes[i].rotation(theta[i])))
+    }
+}

@@ -1,0 +1,26 @@
+//! Mechanical energy of the robot: kinetic (links, payload and rotors) and
+//! gravitational potential, the zero of potential energy at the WORLD origin.
+
+use super::crba::mass_matrix;
+use super::dynamics::DynamicModel;
+use super::kinematics::link_poses;
+use super::params::RobotParams;
+use super::{Mat6, Vec6, N_JOINTS};
+
+/// Kinetic energy (J) of links, payload and motor rotors, physical angles and speeds.
+pub fn kinetic_energy(model: &DynamicModel, theta: &Vec6, theta_dot: &Vec6) -> f64 {
+    let m = mass_matrix(model, &model.rotations(theta)) + Mat6::from_diagonal(&model.armature);
+    0.5 * theta_dot.dot(&(m * theta_dot))
+}
+
+/// Gravitational potential energy (J) of links and payload, physical angles.
+pub fn potential_energy(params: &RobotParams, model: &DynamicModel, theta: &Vec6) -> f64 {
+    let poses = link_poses(params, theta);
+    (0..N_JOINTS)
+        .map(|i| {
+            let b = &model.bodies[i];
+            let first_moment_world = poses[i].rotation * b.first_moment + poses[i].position * b.mass;
+            -model.gravity.dot(&first_moment_world)
+        })
+        .sum()
+}

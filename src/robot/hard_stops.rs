@@ -1,0 +1,53 @@
+//! Hard stops at the joint limits: a stiff spring-damper past each limit.
+//!
+//! Limits are in controller angles (J3 relative to the horizontal), so the J3 stop
+//! acts on `J3 = theta3 - theta2` and its torque reaches both physical axes (see
+//! [`controller_forces_to_physical`]). The damper acts only while a joint is past its
+//! limit, and the stop only ever pushes back: it never pulls a joint that is leaving
+//! the stop (the torque is clamped at zero), so it stores no energy once released.
+
+use super::joints::{controller_forces_to_physical, physical_to_controller};
+use super::params::{JointLimits, RobotParams};
+use super::{Vec6, N_JOINTS};
+
+/// Torque of one stop on its controller coordinate (N.m), from the controller angle
+/// `j` (rad) and speed `jd` (rad/s).
+#[inline]
+pub fn stop_torque(lim: &JointLimits, j: f64, jd: f64) -> f64 {
+    if j > lim.upper {
+        (-lim.stop_stiffness * (j - lim.upper) - lim.stop_damping * jd).min(0.0)
+    } else if j < lim.lower {
+        (lim.stop_stiffness * (lim.lower - j) - lim.stop_damping * jd).max(0.0)
+    } else {
+        0.0
+    }
+}
+
+/// Generalized stop torques on the physical joint axes (N.m); zero when the hard stops
+/// are off. Takes physical angles and speeds.
+#[inline]
+pub fn stop_torques(params: &RobotParams, theta: &Vec6, theta_dot: &Vec6) -> Vec6 {
+    if !params.hard_stops {
+        return Vec6::zeros();
+    }
+    let j = physical_to_controller(theta);
+    let jd = physical_to_controller(theta_dot);
+    let on_controller = Vec6::from_fn(|i, _| stop_torque(&params.limits[i], j[i], jd[i]));
+    debug_assert_eq!(on_controller.len(), N_JOINTS);
+    controller_forces_to_physical(&on_controller)
+}
+
+/// Elastic energy stored in the stop springs (J), physical angles.
+pub fn stop_energy(params: &RobotParams, theta: &Vec6) -> f64 {
+    if !params.hard_stops {
+        return 0.0;
+    }
+    let j = physical_to_controller(theta);
+    (0..N_JOINTS)
+        .map(|i| {
+            let lim = &params.limits[i];
+            let past = (j[i] - lim.upper).max(0.0) + (lim.lower - j[i]).max(0.0);
+            0.5 * lim.stop_stiffness * past * past
+        })
+        .sum()
+}

@@ -1,0 +1,134 @@
+//! Joint axes and the controller/physical angle conventions.
+//!
+//! The chain of `AM100iB.md`: every link frame is parallel to WORLD in the zero pose
+//! (upper arm vertical, forearm horizontal, wrist straight, flange along +X), and each
+//! joint rotates about one signed coordinate axis of its own frame:
+//!
+//! | joint | axis |
+//! |---|---|
+//! | J1 | +z |
+//! | J2 | +y |
+//! | J3 | -y (physical angle `theta3 = J2 + J3`) |
+//! | J4 | -x |
+//! | J5 | -y |
+//! | J6 | -x |
+
+use super::{Mat3, Vec3, Vec6};
+
+/// A coordinate axis of a link frame.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum Axis {
+    X,
+    Y,
+    Z,
+}
+
+/// A joint axis: one coordinate axis of the joint's frame, with a sign.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct JointAxis {
+    pub axis: Axis,
+    /// +1 or -1.
+    pub sign: f64,
+}
+
+/// The six joint axes of the AM100iB.
+pub const JOINT_AXES: [JointAxis; 6] = [
+    JointAxis { axis: Axis::Z, sign: 1.0 },
+    JointAxis { axis: Axis::Y, sign: 1.0 },
+    JointAxis { axis: Axis::Y, sign: -1.0 },
+    JointAxis { axis: Axis::X, sign: -1.0 },
+    JointAxis { axis: Axis::Y, sign: -1.0 },
+    JointAxis { axis: Axis::X, sign: -1.0 },
+];
+
+impl JointAxis {
+    /// The axis as a unit vector in the joint's frame.
+    pub fn unit_vector(&self) -> Vec3 {
+        let mut v = Vec3::zeros();
+        v[self.index()] = self.sign;
+        v
+    }
+
+    /// 0, 1, 2 for x, y, z.
+    pub fn index(&self) -> usize {
+        match self.axis {
+            Axis::X => 0,
+            Axis::Y => 1,
+            Axis::Z => 2,
+        }
+    }
+
+    /// Rotation of the child frame relative to the parent frame for a physical joint
+    /// angle `theta` (rad): a rotation by `sign * theta` about the axis.
+    #[inline]
+    pub fn rotation(&self, theta: f64) -> Mat3 {
+        let (s, c) = (self.sign * theta).sin_cos();
+        match self.axis {
+            Axis::X => Mat3::new(1.0, 0.0, 0.0, 0.0, c, -s, 0.0, s, c),
+            Axis::Y => Mat3::new(c, 0.0, s, 0.0, 1.0, 0.0, -s, 0.0, c),
+            Axis::Z => Mat3::new(c, -s, 0.0, s, c, 0.0, 0.0, 0.0, 1.0),
+        }
+    }
+}
+
+/// Controller angles (J3 relative to the horizontal) to physical joint angles
+/// (`theta3 = J2 + J3`). Works the same for speeds and accelerations (the map is linear).
+#[inline]
+pub fn controller_to_physical(j: &Vec6) -> Vec6 {
+    let mut theta = *j;
+    theta[2] = j[1] + j[2];
+    theta
+}
+
+/// Physical joint angles to controller angles (`J3 = theta3 - theta2`).
+/// Works the same for speeds and accelerations.
+#[inline]
+pub fn physical_to_controller(theta: &Vec6) -> Vec6 {
+    let mut j = *theta;
+    j[2] = theta[2] - theta[1];
+    j
+}
+
+/// Generalized forces on the controller coordinates to generalized forces on the
+/// physical coordinates: `Q_theta = (dJ/dtheta)^T Q_J`. Since `J3 = theta3 - theta2`,
+/// a torque on the J3 coordinate acts on theta3 and, with the opposite sign, on theta2.
+#[inline]
+pub fn controller_forces_to_physical(q_j: &Vec6) -> Vec6 {
+    let mut q = *q_j;
+    q[1] -= q_j[2];
+    q
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn conversion_round_trips_and_couples_j2_j3_only() {
+        let j = Vec6::new(0.1, 0.2, 0.3, 0.4, 0.5, 0.6);
+        let theta = controller_to_physical(&j);
+        assert_eq!(theta[2], 0.5);
+        assert_eq!(theta[1], 0.2);
+        assert!((physical_to_controller(&theta) - j).norm() < 1e-15);
+    }
+
+    #[test]
+    fn rotation_turns_about_the_signed_axis() {
+        let a = JOINT_AXES[2]; // -y
+        let r = a.rotation(0.3);
+        // A rotation about -y by 0.3 is a rotation about +y by -0.3.
+        let r_ref = JOINT_AXES[1].rotation(-0.3);
+        assert!((r - r_ref).norm() < 1e-15);
+        assert!((r * a.unit_vector() - a.unit_vector()).norm() < 1e-15);
+    }
+
+    #[test]
+    fn controller_forces_are_the_transpose_of_the_angle_map() {
+        // Virtual work: Q_J . dJ == Q_theta . dtheta for any dJ.
+        let q_j = Vec6::new(1.0, -2.0, 3.0, 0.5, -0.7, 0.2);
+        let dj = Vec6::new(0.3, 0.1, -0.4, 0.2, 0.9, -0.1);
+        let dtheta = controller_to_physical(&dj);
+        let q_theta = controller_forces_to_physical(&q_j);
+        assert!((q_j.dot(&dj) - q_theta.dot(&dtheta)).abs() < 1e-14);
+    }
+}

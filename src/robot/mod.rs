@@ -1,0 +1,34 @@
+//! Physics of the Fanuc AM100iB, free of FMI: parameters, kinematics, rigid-body
+//! dynamics (one algorithm per file) and the drive train.
+//!
+//! # Angle conventions (read this first)
+//! - **Controller angles** `J1..J6` are what the teach pendant, the paper's tables and the
+//!   FMU's `joint[i].*` variables show. J3 is the forearm angle relative to the horizontal.
+//! - **Physical angles** `theta1..theta6` are the rotations of the six joint axes, each
+//!   relative to its parent link. They equal the controller angles except
+//!   `theta3 = J2 + J3` (Fanuc's J2/J3 interaction, `AM100iB.md`). Dynamics, motors
+//!   and gears live on physical angles: the J3 motor drives the physical J3 axis.
+//!
+//! Conversion is in [`joints`]; every function documents which convention it takes.
+pub mod crba;
+pub mod drive;
+pub mod dynamics;
+pub mod energy;
+pub mod forward_dynamics;
+pub mod hard_stops;
+pub mod joints;
+pub mod kinematics;
+pub mod params;
+pub mod rnea;
+pub mod urdf;
+
+pub use dynamics::DynamicModel;
+pub use params::RobotParams;
+
+/// Number of joints.
+pub const N_JOINTS: usize = 6;
+
+pub type Vec3 = nalgebra::Vector3<f64>;
+pub type Mat3 = nalgebra::Matrix3<f64>;
+pub type Vec6 = nalgebra::Vector6<f64>;
+pub type Mat6 = nalgebra::Matrix6<f64>;

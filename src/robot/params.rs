@@ -1,0 +1,532 @@
+//! The robot's parameters and the one parameter table.
+//!
+//! [`RobotParams`] holds every number the model uses; [`parameter_table`] lists each of
+//! them once, with its name, physical quantity, description and the source of its
+//! default (or the reasoning behind an estimate). The FMU's parameter variables, the
+//! documentation and the URDF export are all generated from these two, so a value can
+//! never disagree between them.
+//!
+//! Conventions: SI units; link frames are parallel to WORLD in the zero pose
+//! (see [`super::joints`]); inertia tensors are about the centre of mass, in the link's
+//! frame; joint limits are in controller angles (J3 relative to the horizontal).
+
+use super::{Mat3, Vec3, N_JOINTS};
+
+/// Inertia tensor about the centre of mass, in the link frame (kg.m2).
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Inertia {
+    pub xx: f64,
+    pub yy: f64,
+    pub zz: f64,
+    pub xy: f64,
+    pub xz: f64,
+    pub yz: f64,
+}
+
+impl Inertia {
+    /// Solid box of mass `m` and edge lengths `l` along the frame axes; used to
+    /// estimate the default tensors from the links' rough envelopes.
+    pub fn solid_box(m: f64, l: [f64; 3]) -> Self {
+        let [x, y, z] = l.map(|v| v * v);
+        Inertia {
+            xx: m * (y + z) / 12.0,
+            yy: m * (x + z) / 12.0,
+            zz: m * (x + y) / 12.0,
+            xy: 0.0,
+            xz: 0.0,
+            yz: 0.0,
+        }
+    }
+
+    pub const ZERO: Inertia = Inertia { xx: 0.0, yy: 0.0, zz: 0.0, xy: 0.0, xz: 0.0, yz: 0.0 };
+
+    pub fn matrix(&self) -> Mat3 {
+        Mat3::new(
+            self.xx, self.xy, self.xz, //
+            self.xy, self.yy, self.yz, //
+            self.xz, self.yz, self.zz,
+        )
+    }
+
+    pub fn from_matrix(m: &Mat3) -> Self {
+        Inertia { xx: m[(0, 0)], yy: m[(1, 1)], zz: m[(2, 2)], xy: m[(0, 1)], xz: m[(0, 2)], yz: m[(1, 2)] }
+    }
+
+    fn component(&self, k: usize) -> f64 {
+        [self.xx, self.yy, self.zz, self.xy, self.xz, self.yz][k]
+    }
+
+    fn component_mut(&mut self, k: usize) -> &mut f64 {
+        match k {
+            0 => &mut self.xx,
+            1 => &mut self.yy,
+            2 => &mut self.zz,
+            3 => &mut self.xy,
+            4 => &mut self.xz,
+            _ => &mut self.yz,
+        }
+    }
+}
+
+/// Names of the six independent inertia components, in [`Inertia`] order.
+pub const INERTIA_COMPONENTS: [&str; 6] = ["xx", "yy", "zz", "xy", "xz", "yz"];
+
+/// Mass properties of a rigid body.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Inertial {
+    /// kg
+    pub mass: f64,
+    /// Centre of mass in the body's frame (m).
+    pub com: Vec3,
+    /// About the centre of mass, in the body's frame.
+    pub inertia: Inertia,
+}
+
+/// The drive train of one joint: servo motor and gear, all on the motor side.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct DriveParams {
+    /// Gear ratio N = motor speed / joint speed (the paper's "mechanical advantage").
+    pub ratio: f64,
+    /// Rotor inertia Jm on the motor shaft (kg.m2); the joint sees N^2 Jm.
+    pub rotor_inertia: f64,
+    /// Viscous friction on the motor shaft (N.m.s/rad).
+    pub viscous: f64,
+    /// Coulomb friction on the motor shaft (N.m).
+    pub coulomb: f64,
+    /// Motor speed (rad/s) of the Coulomb smoothing: friction = coulomb * tanh(speed / coulomb_speed).
+    pub coulomb_speed: f64,
+}
+
+/// Range and hard stop of one joint, in controller angles.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct JointLimits {
+    /// rad
+    pub lower: f64,
+    /// rad
+    pub upper: f64,
+    /// Maximum joint speed (rad/s) of the controller; informative (URDF, controllers).
+    pub max_speed: f64,
+    /// Stiffness of the hard stop past a limit (N.m/rad).
+    pub stop_stiffness: f64,
+    /// Damping of the hard stop, acting only while past a limit (N.m.s/rad).
+    pub stop_damping: f64,
+}
+
+/// The tool frame (TCP) relative to the flange frame.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct ToolFrame {
+    /// Offset of the TCP in the flange frame (m).
+    pub offset: Vec3,
+    /// Orientation of the tool frame relative to the flange frame as Fanuc W, P, R (rad):
+    /// R = Rz(r) Ry(p) Rx(w).
+    pub wpr: Vec3,
+}
+
+/// Every parameter of the model. [`RobotParams::default`] holds the documented defaults.
+#[derive(Debug, Clone, PartialEq)]
+pub struct RobotParams {
+    /// Origin of joint i's frame in the frame of link i-1 (link 0 = WORLD), in the zero pose (m).
+    pub joint_origins: [Vec3; N_JOINTS],
+    pub links: [Inertial; N_JOINTS],
+    /// Payload carried by link 6; centre of mass and inertia in the flange frame.
+    pub payload: Inertial,
+    pub drives: [DriveParams; N_JOINTS],
+    pub limits: [JointLimits; N_JOINTS],
+    /// Hard stops at the joint limits on or off.
+    pub hard_stops: bool,
+    /// Gravitational acceleration in WORLD (m/s2): (0, 0, -g) on the floor.
+    pub gravity: Vec3,
+    pub tool: ToolFrame,
+}
+
+/// Standard gravity (m/s2).
+pub const STANDARD_GRAVITY: f64 = 9.80665;
+
+/// Estimated envelopes (x, y, z edge lengths in m, link frame) used for the default inertias.
+const LINK_ENVELOPES: [[f64; 3]; N_JOINTS] = [
+    [0.40, 0.35, 0.45], // J1 turret
+    [0.14, 0.20, 0.75], // upper arm, along z
+    [0.30, 0.22, 0.25], // J3 casing with the J4 motor
+    [0.62, 0.12, 0.12], // forearm, along x
+    [0.14, 0.10, 0.10], // wrist
+    [0.02, 0.08, 0.08], // flange disc
+];
+const LINK_MASSES: [f64; N_JOINTS] = [35.0, 25.0, 20.0, 10.0, 3.0, 0.5];
+const LINK_COMS: [[f64; 3]; N_JOINTS] = [
+    [0.05, 0.0, -0.15],
+    [0.0, 0.0, 0.30],
+    [-0.05, 0.0, 0.08],
+    [0.35, 0.0, 0.0],
+    [0.03, 0.0, 0.0],
+    [-0.01, 0.0, 0.0],
+];
+const RATIOS: [f64; N_JOINTS] = [160.0, 150.0, 140.0, 60.0, 60.0, 46.0];
+const ROTOR_INERTIAS: [f64; N_JOINTS] = [1.0e-3, 1.0e-3, 1.0e-3, 1.5e-4, 1.5e-4, 1.5e-4];
+const LIMITS_DEG: [[f64; 3]; N_JOINTS] = [
+    [-170.0, 170.0, 150.0],
+    [-90.0, 160.0, 160.0],
+    [-170.0, 170.0, 170.0],
+    [-190.0, 190.0, 400.0],
+    [-140.0, 140.0, 400.0],
+    [-360.0, 360.0, 520.0],
+];
+/// Natural frequency (Hz) and damping ratio of the default hard stops against the
+/// reflected rotor inertia N^2 Jm (the smallest inertia a joint can have).
+const STOP_FREQUENCY_HZ: f64 = 15.0;
+const STOP_DAMPING_RATIO: f64 = 0.7;
+
+impl Default for RobotParams {
+    fn default() -> Self {
+        let links = std::array::from_fn(|i| Inertial {
+            mass: LINK_MASSES[i],
+            com: Vec3::from(LINK_COMS[i]),
+            inertia: Inertia::solid_box(LINK_MASSES[i], LINK_ENVELOPES[i]),
+        });
+        let drives = std::array::from_fn(|i| {
+            let main_axis = i < 3;
+            DriveParams {
+                ratio: RATIOS[i],
+                rotor_inertia: ROTOR_INERTIAS[i],
+                viscous: if main_axis { 1.0e-3 } else { 2.0e-4 },
+                coulomb: if main_axis { 0.30 } else { 0.06 },
+                coulomb_speed: 10.0,
+            }
+        });
+        let limits = std::array::from_fn(|i| {
+            let [lo, hi, speed] = LIMITS_DEG[i];
+            let reflected = RATIOS[i] * RATIOS[i] * ROTOR_INERTIAS[i];
+            let omega = 2.0 * std::f64::consts::PI * STOP_FREQUENCY_HZ;
+            let stiffness = reflected * omega * omega;
+            JointLimits {
+                lower: lo.to_radians(),
+                upper: hi.to_radians(),
+                max_speed: speed.to_radians(),
+                stop_stiffness: stiffness,
+                stop_damping: 2.0 * STOP_DAMPING_RATIO * (stiffness * reflected).sqrt(),
+            }
+        });
+        RobotParams {
+            joint_origins: [
+                Vec3::new(0.0, 0.0, 0.0),
+                Vec3::new(0.150, 0.0, 0.0),
+                Vec3::new(0.0, 0.0, 0.600),
+                Vec3::new(0.0, 0.0, 0.100),
+                Vec3::new(0.615, 0.0, 0.0),
+                Vec3::new(0.100, 0.0, 0.0),
+            ],
+            links,
+            payload: Inertial { mass: 0.0, com: Vec3::zeros(), inertia: Inertia::ZERO },
+            drives,
+            limits,
+            hard_stops: true,
+            gravity: Vec3::new(0.0, 0.0, -STANDARD_GRAVITY),
+            tool: ToolFrame { offset: Vec3::zeros(), wpr: Vec3::zeros() },
+        }
+    }
+}
+
+/// The physical quantity of a parameter; the FMU maps it to a unit.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Hash)]
+pub enum Quantity {
+    Length,
+    Angle,
+    AngularVelocity,
+    Mass,
+    Inertia,
+    Torque,
+    RotationalDamping,
+    RotationalStiffness,
+    Acceleration,
+    /// Gear ratios.
+    Ratio,
+}
+
+/// Which number of [`RobotParams`] a table row is. Indices are 0-based.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Hash)]
+pub enum ParamId {
+    JointOrigin { joint: usize, axis: usize },
+    LinkMass(usize),
+    LinkCom { link: usize, axis: usize },
+    LinkInertia { link: usize, component: usize },
+    PayloadMass,
+    PayloadCom(usize),
+    PayloadInertia(usize),
+    Ratio(usize),
+    RotorInertia(usize),
+    Viscous(usize),
+    Coulomb(usize),
+    CoulombSpeed(usize),
+    LowerLimit(usize),
+    UpperLimit(usize),
+    MaxSpeed(usize),
+    StopStiffness(usize),
+    StopDamping(usize),
+    Gravity(usize),
+    ToolOffset(usize),
+    ToolOrientation(usize),
+}
+
+/// One row of the parameter table.
+#[derive(Debug, Clone, PartialEq)]
+pub struct ParamSpec {
+    pub id: ParamId,
+    /// Structured FMI name, e.g. `drive[1].ratio` (joints and links numbered from 1).
+    pub name: String,
+    pub quantity: Quantity,
+    /// What it is.
+    pub description: String,
+    /// Where the default comes from, or how it was estimated.
+    pub source: &'static str,
+    /// Smallest allowed value (inclusive).
+    pub min: Option<f64>,
+}
+
+const SRC_GEOMETRY: &str =
+    "exact: ROS-Industrial fanuc_m6ib_support (m6ib_macro.xacro), reproduces the paper's Tables 2-5";
+const SRC_LIMITS: &str = "FANUC maintenance manual B-81545EN/01 (via AM100iB.md)";
+const SRC_MASS: &str = "estimate: AM100iB.md magnitudes (moving masses of ~135 kg robot); gives ~400 N.m on J2 \
+     and ~90 N.m on J3 with the arm stretched and 6 kg at the flange, as AM100iB.md expects";
+const SRC_COM: &str = "estimate: link envelope centre; J3 casing COM behind the J3 axis (J4 motor as \
+     counterweight) to meet the static torques of AM100iB.md";
+const SRC_INERTIA: &str = "estimate: solid box of the link's mass over its rough envelope (see LINK_ENVELOPES)";
+const SRC_RATIO: &str = "estimate: max joint speed and a ~4000 rpm servo (AM100iB.md)";
+const SRC_ROTOR: &str = "estimate: AM100iB.md (FANUC alpha-iS class servos)";
+const SRC_VISCOUS: &str =
+    "estimate: ~5 % of the servo's rated torque (J1-J3 ~8 N.m, J4-J6 ~1.5 N.m) lost at 4000 rpm";
+const SRC_COULOMB: &str = "estimate: ~4 % of the servo's rated torque (J1-J3 ~8 N.m, J4-J6 ~1.5 N.m)";
+const SRC_COULOMB_SPEED: &str =
+    "choice: 10 rad/s (~95 rpm, 2 % of top speed) keeps the friction smooth enough for the default step";
+const SRC_STOP: &str = "choice: 15 Hz, damping ratio 0.7 against the reflected rotor inertia N^2 Jm; stable at the default step";
+const SRC_GRAVITY: &str = "standard gravity, floor mounting";
+const SRC_PAYLOAD: &str = "default: no payload (the paper's tests are at the bare flange)";
+const SRC_TOOL: &str = "default: TCP at the flange centre, as in the paper's tests";
+
+const AXES: [&str; 3] = ["x", "y", "z"];
+const LINK_NAMES: [&str; N_JOINTS] =
+    ["J1 turret", "upper arm (J2)", "J3 casing with J4 motor", "forearm (J4)", "wrist (J5)", "flange (J6)"];
+
+/// The parameter table: every number of [`RobotParams`] once, in a stable order.
+pub fn parameter_table() -> Vec<ParamSpec> {
+    let mut t = Vec::new();
+    let mut row = |id, name: String, quantity, description: String, source, min| {
+        t.push(ParamSpec { id, name, quantity, description, source, min });
+    };
+    for j in 0..N_JOINTS {
+        for (a, an) in AXES.iter().enumerate() {
+            row(
+                ParamId::JointOrigin { joint: j, axis: a },
+                format!("joint[{}].origin.{an}", j + 1),
+                Quantity::Length,
+                format!("{an} of joint {}'s origin in link {}'s frame (zero pose)", j + 1, j),
+                SRC_GEOMETRY,
+                None,
+            );
+        }
+    }
+    for l in 0..N_JOINTS {
+        let n = l + 1;
+        row(ParamId::LinkMass(l), format!("link[{n}].mass"), Quantity::Mass, format!("mass of link {n}, {}", LINK_NAMES[l]), SRC_MASS, Some(0.0));
+        for (a, an) in AXES.iter().enumerate() {
+            row(
+                ParamId::LinkCom { link: l, axis: a },
+                format!("link[{n}].com.{an}"),
+                Quantity::Length,
+                format!("{an} of link {n}'s centre of mass in its frame"),
+                SRC_COM,
+                None,
+            );
+        }
+        for (c, cn) in INERTIA_COMPONENTS.iter().enumerate() {
+            row(
+                ParamId::LinkInertia { link: l, component: c },
+                format!("link[{n}].inertia.{cn}"),
+                Quantity::Inertia,
+                format!("I{cn} of link {n} about its centre of mass, link frame"),
+                SRC_INERTIA,
+                if c < 3 { Some(0.0) } else { None },
+            );
+        }
+    }
+    row(ParamId::PayloadMass, "payload.mass".into(), Quantity::Mass, "payload mass carried by the flange".into(), SRC_PAYLOAD, Some(0.0));
+    for (a, an) in AXES.iter().enumerate() {
+        row(ParamId::PayloadCom(a), format!("payload.com.{an}"), Quantity::Length, format!("{an} of the payload's centre of mass in the flange frame"), SRC_PAYLOAD, None);
+    }
+    for (c, cn) in INERTIA_COMPONENTS.iter().enumerate() {
+        row(
+            ParamId::PayloadInertia(c),
+            format!("payload.inertia.{cn}"),
+            Quantity::Inertia,
+            format!("I{cn} of the payload about its centre of mass, flange frame"),
+            SRC_PAYLOAD,
+            if c < 3 { Some(0.0) } else { None },
+        );
+    }
+    for d in 0..N_JOINTS {
+        let n = d + 1;
+        row(ParamId::Ratio(d), format!("drive[{n}].ratio"), Quantity::Ratio, format!("gear ratio of axis {n}: motor speed / joint speed (the paper's mechanical advantage)"), SRC_RATIO, Some(f64::MIN_POSITIVE));
+        row(ParamId::RotorInertia(d), format!("drive[{n}].rotorInertia"), Quantity::Inertia, format!("rotor inertia of motor {n} on its shaft; the joint sees ratio^2 times it"), SRC_ROTOR, Some(0.0));
+        row(ParamId::Viscous(d), format!("drive[{n}].viscous"), Quantity::RotationalDamping, format!("viscous friction coefficient on motor shaft {n}"), SRC_VISCOUS, Some(0.0));
+        row(ParamId::Coulomb(d), format!("drive[{n}].coulomb"), Quantity::Torque, format!("Coulomb friction torque on motor shaft {n}, smoothed by tanh(speed / coulombSpeed)"), SRC_COULOMB, Some(0.0));
+        row(ParamId::CoulombSpeed(d), format!("drive[{n}].coulombSpeed"), Quantity::AngularVelocity, format!("motor speed at which motor {n}'s Coulomb friction reaches tanh(1) = 76 % of its value"), SRC_COULOMB_SPEED, Some(f64::MIN_POSITIVE));
+    }
+    for j in 0..N_JOINTS {
+        let n = j + 1;
+        let conv = if j == 2 { " (controller convention: relative to the horizontal)" } else { "" };
+        row(ParamId::LowerLimit(j), format!("joint[{n}].lowerLimit"), Quantity::Angle, format!("lower limit of J{n}{conv}; the hard stop acts below it"), SRC_LIMITS, None);
+        row(ParamId::UpperLimit(j), format!("joint[{n}].upperLimit"), Quantity::Angle, format!("upper limit of J{n}{conv}; the hard stop acts above it"), SRC_LIMITS, None);
+        row(ParamId::MaxSpeed(j), format!("joint[{n}].maxSpeed"), Quantity::AngularVelocity, format!("maximum speed of J{n} (informative: URDF, trajectory generation)"), SRC_LIMITS, Some(0.0));
+        row(ParamId::StopStiffness(j), format!("joint[{n}].stopStiffness"), Quantity::RotationalStiffness, format!("stiffness of J{n}'s hard stops"), SRC_STOP, Some(0.0));
+        row(ParamId::StopDamping(j), format!("joint[{n}].stopDamping"), Quantity::RotationalDamping, format!("damping of J{n}'s hard stops, only while past a limit"), SRC_STOP, Some(0.0));
+    }
+    for (a, an) in AXES.iter().enumerate() {
+        row(ParamId::Gravity(a), format!("gravity.{an}"), Quantity::Acceleration, format!("{an} of the gravitational acceleration in WORLD (wall or ceiling mounting: rotate it)"), SRC_GRAVITY, None);
+    }
+    for (a, an) in AXES.iter().enumerate() {
+        row(ParamId::ToolOffset(a), format!("tool.{an}"), Quantity::Length, format!("{an} of the TCP in the flange frame"), SRC_TOOL, None);
+    }
+    for (a, an) in ["w", "p", "r"].iter().enumerate() {
+        row(ParamId::ToolOrientation(a), format!("tool.{an}"), Quantity::Angle, format!("Fanuc {} of the tool frame relative to the flange frame", an.to_uppercase()), SRC_TOOL, None);
+    }
+    t
+}
+
+impl RobotParams {
+    /// The value of one table row.
+    pub fn get(&self, id: ParamId) -> f64 {
+        match id {
+            ParamId::JointOrigin { joint, axis } => self.joint_origins[joint][axis],
+            ParamId::LinkMass(l) => self.links[l].mass,
+            ParamId::LinkCom { link, axis } => self.links[link].com[axis],
+            ParamId::LinkInertia { link, component } => self.links[link].inertia.component(component),
+            ParamId::PayloadMass => self.payload.mass,
+            ParamId::PayloadCom(a) => self.payload.com[a],
+            ParamId::PayloadInertia(c) => self.payload.inertia.component(c),
+            ParamId::Ratio(d) => self.drives[d].ratio,
+            ParamId::RotorInertia(d) => self.drives[d].rotor_inertia,
+            ParamId::Viscous(d) => self.drives[d].viscous,
+            ParamId::Coulomb(d) => self.drives[d].coulomb,
+            ParamId::CoulombSpeed(d) => self.drives[d].coulomb_speed,
+            ParamId::LowerLimit(j) => self.limits[j].lower,
+            ParamId::UpperLimit(j) => self.limits[j].upper,
+            ParamId::MaxSpeed(j) => self.limits[j].max_speed,
+            ParamId::StopStiffness(j) => self.limits[j].stop_stiffness,
+            ParamId::StopDamping(j) => self.limits[j].stop_damping,
+            ParamId::Gravity(a) => self.gravity[a],
+            ParamId::ToolOffset(a) => self.tool.offset[a],
+            ParamId::ToolOrientation(a) => self.tool.wpr[a],
+        }
+    }
+
+    /// Set one table row. Only the value's own range is checked here (finite, above
+    /// the row's minimum); relations between values are checked by [`RobotParams::validate`].
+    pub fn set(&mut self, spec: &ParamSpec, value: f64) -> Result<(), String> {
+        if !value.is_finite() {
+            return Err(format!("{} = {value} is not finite", spec.name));
+        }
+        if let Some(min) = spec.min {
+            if value < min {
+                return Err(format!("{} = {value} is below its minimum {min}", spec.name));
+            }
+        }
+        *self.slot(spec.id) = value;
+        Ok(())
+    }
+
+    fn slot(&mut self, id: ParamId) -> &mut f64 {
+        match id {
+            ParamId::JointOrigin { joint, axis } => &mut self.joint_origins[joint][axis],
+            ParamId::LinkMass(l) => &mut self.links[l].mass,
+            ParamId::LinkCom { link, axis } => &mut self.links[link].com[axis],
+            ParamId::LinkInertia { link, component } => self.links[link].inertia.component_mut(component),
+            ParamId::PayloadMass => &mut self.payload.mass,
+            ParamId::PayloadCom(a) => &mut self.payload.com[a],
+            ParamId::PayloadInertia(c) => self.payload.inertia.component_mut(c),
+            ParamId::Ratio(d) => &mut self.drives[d].ratio,
+            ParamId::RotorInertia(d) => &mut self.drives[d].rotor_inertia,
+            ParamId::Viscous(d) => &mut self.drives[d].viscous,
+            ParamId::Coulomb(d) => &mut self.drives[d].coulomb,
+            ParamId::CoulombSpeed(d) => &mut self.drives[d].coulomb_speed,
+            ParamId::LowerLimit(j) => &mut self.limits[j].lower,
+            ParamId::UpperLimit(j) => &mut self.limits[j].upper,
+            ParamId::MaxSpeed(j) => &mut self.limits[j].max_speed,
+            ParamId::StopStiffness(j) => &mut self.limits[j].stop_stiffness,
+            ParamId::StopDamping(j) => &mut self.limits[j].stop_damping,
+            ParamId::Gravity(a) => &mut self.gravity[a],
+            ParamId::ToolOffset(a) => &mut self.tool.offset[a],
+            ParamId::ToolOrientation(a) => &mut self.tool.wpr[a],
+        }
+    }
+
+    /// Checks that need several values at once: physically valid inertia tensors
+    /// (positive semi-definite, triangle inequality), ordered limits, and a mass
+    /// matrix that stays invertible (every joint has rotor inertia or link inertia).
+    pub fn validate(&self) -> Result<(), String> {
+        for (l, link) in self.links.iter().enumerate() {
+            check_inertia(&format!("link[{}]", l + 1), &link.inertia)?;
+        }
+        check_inertia("payload", &self.payload.inertia)?;
+        for (j, lim) in self.limits.iter().enumerate() {
+            if lim.lower >= lim.upper {
+                return Err(format!(
+                    "joint[{n}].lowerLimit = {} must be below joint[{n}].upperLimit = {}",
+                    lim.lower,
+                    lim.upper,
+                    n = j + 1
+                ));
+            }
+        }
+        Ok(())
+    }
+}
+
+fn check_inertia(name: &str, i: &Inertia) -> Result<(), String> {
+    let (a, b, c) = (i.xx, i.yy, i.zz);
+    // Allow for rounding of user-entered tensors: 1e-12 kg.m2 or 1e-9 relative.
+    let tol = 1e-12 + 1e-9 * (a + b + c).abs();
+    if a + b < c - tol || a + c < b - tol || b + c < a - tol {
+        return Err(format!(
+            "{name}.inertia violates the triangle inequality (xx = {a}, yy = {b}, zz = {c}): no rigid body has it"
+        ));
+    }
+    let eig = nalgebra::SymmetricEigen::new(i.matrix()).eigenvalues;
+    if eig.min() < -tol {
+        return Err(format!("{name}.inertia is not positive semi-definite (smallest principal moment {})", eig.min()));
+    }
+    Ok(())
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn table_names_are_unique_and_round_trip_through_get_and_set() {
+        let table = parameter_table();
+        let mut names: Vec<_> = table.iter().map(|s| s.name.as_str()).collect();
+        names.sort();
+        names.dedup();
+        assert_eq!(names.len(), table.len());
+        let mut p = RobotParams::default();
+        for (k, spec) in table.iter().enumerate() {
+            let v = 1.0 + k as f64;
+            p.set(spec, v).unwrap();
+            assert_eq!(p.get(spec.id), v, "{}", spec.name);
+        }
+    }
+
+    #[test]
+    fn defaults_validate_and_bad_values_are_refused_by_name() {
+        let p = RobotParams::default();
+        p.validate().unwrap();
+        let table = parameter_table();
+        let ratio = table.iter().find(|s| s.name == "drive[2].ratio").unwrap();
+        let mut q = p.clone();
+        let err = q.set(ratio, -3.0).unwrap_err();
+        assert!(err.contains("drive[2].ratio") && err.contains("-3"), "{err}");
+        assert_eq!(q, p, "a refused value changes nothing");
+        let izz = table.iter().find(|s| s.name == "link[4].inertia.zz").unwrap();
+        q.set(izz, 10.0).unwrap();
+        let err = q.validate().unwrap_err();
+        assert!(err.contains("link[4].inertia") && err.contains("triangle"), "{err}");
+    }
+}

@@ -1,0 +1,52 @@
+//! Inverse dynamics of the arm: the recursive Newton-Euler algorithm in link frames.
+//!
+//! Forward pass: velocities and accelerations from the base out (gravity enters as an
+//! upward acceleration of the base). Backward pass: forces and moments from the flange
+//! in, each joint's torque being the moment about its axis. Rotor inertia is not part
+//! of the arm: see [`crate::robot::forward_dynamics`] for the drive side.
+
+use super::dynamics::{DynamicModel, JointRotations};
+use super::{Vec3, Vec6, N_JOINTS};
+
+/// Torques on the six physical joint axes (N.m) that move the arm (links and payload)
+/// with physical speeds `qd` and accelerations `qdd` at the angles whose rotations are
+/// `rot`, under `gravity` (WORLD, m/s2; pass zero for the inertial part alone).
+pub fn rnea(model: &DynamicModel, rot: &JointRotations, qd: &Vec6, qdd: &Vec6, gravity: &Vec3) -> Vec6 {
+    let mut force = [Vec3::zeros(); N_JOINTS];
+    let mut moment = [Vec3::zeros(); N_JOINTS];
+    let mut w = Vec3::zeros();
+    let mut wd = Vec3::zeros();
+    let mut vd = -gravity;
+    for i in 0..N_JOINTS {
+        let rt = rot.0[i].transpose();
+        let p = &model.offsets[i];
+        let k = model.axes[i].index();
+        let s = model.axes[i].sign;
+        // Acceleration of this link's origin, in its own frame.
+        vd = rt * (vd + wd.cross(p) + w.cross(&w.cross(p)));
+        let w_parent = rt * w;
+        let wd_parent = rt * wd;
+        w = w_parent;
+        w[k] += s * qd[i];
+        // wd = R^T wd_parent + (R^T w_parent) x (axis qd) + axis qdd
+        let mut axis_rate = Vec3::zeros();
+        axis_rate[k] = s * qd[i];
+        wd = wd_parent + w_parent.cross(&axis_rate);
+        wd[k] += s * qdd[i];
+        let b = &model.bodies[i];
+        let h = &b.first_moment;
+        force[i] = vd * b.mass + wd.cross(h) + w.cross(&w.cross(h));
+        moment[i] = b.inertia * wd + w.cross(&(b.inertia * w)) + h.cross(&vd);
+    }
+    let mut tau = Vec6::zeros();
+    for i in (0..N_JOINTS).rev() {
+        if i + 1 < N_JOINTS {
+            let f_child = rot.0[i + 1] * force[i + 1];
+            let n_child = rot.0[i + 1] * moment[i + 1] + model.offsets[i + 1].cross(&f_child);
+            force[i] += f_child;
+            moment[i] += n_child;
+        }
+        tau[i] = model.axes[i].sign * moment[i][model.axes[i].index()];
+    }
+    tau
+}

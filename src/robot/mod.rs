@@ -20,6 +20,7 @@ pub mod joints;
 pub mod kinematics;
 pub mod params;
 pub mod rnea;
+pub mod system;
 pub mod urdf;
 
 pub use dynamics::DynamicModel;

@@ -1,0 +1,53 @@
+//! The equations of motion of the whole robot: arm, drive train and hard stops.
+//!
+//! `(M + diag(N^2 Jm)) theta_ddot = N (tau_drive + tau_friction_input - friction) + tau_stop - (C theta_dot + g)`
+//!
+//! [`RobotSystem::evaluate`] gives the accelerations and every quantity the FMU
+//! outputs for one state and one set of motor inputs; the integrator calls it.
+
+use super::drive::{drive_state, DriveState, MotorInputs};
+use super::dynamics::DynamicModel;
+use super::forward_dynamics::forward_dynamics;
+use super::hard_stops::stop_torques;
+use super::params::RobotParams;
+use super::Vec6;
+
+/// A parameter set with the dynamic model built from it.
+#[derive(Debug, Clone, PartialEq)]
+pub struct RobotSystem {
+    pub params: RobotParams,
+    pub model: DynamicModel,
+}
+
+/// Everything about one instant (physical angles unless said otherwise).
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Evaluation {
+    /// Physical joint accelerations (rad/s2).
+    pub theta_ddot: Vec6,
+    pub drive: DriveState,
+    /// Hard stop torques on the physical axes (N.m).
+    pub stop_torque: Vec6,
+    /// Loading torque of each member (N.m): the torque the drive transmits to the arm
+    /// through its physical axis, `N (net motor torque) - N^2 Jm theta_ddot`. Equal to
+    /// the arm's inverse dynamics for the actual motion minus any stop torque.
+    pub member_torque: Vec6,
+}
+
+impl RobotSystem {
+    /// Builds the dynamic model; `params` must have passed [`RobotParams::validate`].
+    pub fn new(params: RobotParams) -> Self {
+        let model = DynamicModel::new(&params);
+        RobotSystem { params, model }
+    }
+
+    /// The dynamics at physical angles `theta` and speeds `theta_dot` under `inputs`.
+    /// `None` when the inertia matrix is singular (no inertia on some joint).
+    #[inline]
+    pub fn evaluate(&self, theta: &Vec6, theta_dot: &Vec6, inputs: &MotorInputs) -> Option<Evaluation> {
+        let drive = drive_state(&self.params, theta_dot, inputs);
+        let stop_torque = stop_torques(&self.params, theta, theta_dot);
+        let theta_ddot = forward_dynamics(&self.model, theta, theta_dot, &(drive.joint_torque + stop_torque))?;
+        let member_torque = drive.joint_torque - self.model.armature.component_mul(&theta_ddot);
+        Some(Evaluation { theta_ddot, drive, stop_torque, member_torque })
+    }
+}

@@ -1,0 +1,68 @@
+//! Fixed-step classic Runge-Kutta (RK4) to an exact end time.
+//!
+//! The motor inputs are held constant over a call (zero-order hold, as a
+//! co-simulation master provides them). A call from `t` to `t_end` takes
+//! `n = ceil((t_end - t) / h)` steps: `n - 1` of length `h` and a last one that ends
+//! exactly at `t_end` (never an overshoot, never a dropped remainder). A remainder
+//! shorter than `1e-9 h` (rounding of `t_end - t`) is folded into the last full step.
+//! The arithmetic is the same on every run, so results are deterministic to the bit.
+
+use super::state::{Rate, State};
+use crate::robot::drive::MotorInputs;
+use crate::robot::system::RobotSystem;
+
+/// Joint speed (rad/s) beyond which the state counts as diverged: ~100 times the
+/// robot's fastest axis (J6, 9 rad/s), reached only by a runaway input or parameter set.
+pub const DIVERGENCE_SPEED: f64 = 1000.0;
+
+/// Why a step was not completed.
+#[derive(Debug, Clone, PartialEq)]
+pub struct Diverged {
+    /// Time of the last good state (the start of the failing RK4 step).
+    pub time: f64,
+    pub reason: String,
+}
+
+/// One RK4 step of length `h`. `None` if an evaluation failed (singular inertia).
+#[inline]
+pub fn rk4_step(system: &RobotSystem, state: &State, inputs: &MotorInputs, h: f64) -> Option<State> {
+    let (k1, _) = Rate::of(system, state, inputs)?;
+    let (k2, _) = Rate::of(system, &state.advanced(0.5 * h, &k1), inputs)?;
+    let (k3, _) = Rate::of(system, &state.advanced(0.5 * h, &k2), inputs)?;
+    let (k4, _) = Rate::of(system, &state.advanced(h, &k3), inputs)?;
+    Some(state.advanced(h, &Rate::rk4_mean(&k1, &k2, &k3, &k4)))
+}
+
+/// Integrate `state` from `t` to `t_end` with steps of at most `h`. On failure the
+/// state is left as it was at the returned [`Diverged::time`]; the caller decides
+/// whether to keep it or restore the state from before the call.
+pub fn advance(system: &RobotSystem, state: &mut State, t: f64, t_end: f64, h: f64, inputs: &MotorInputs) -> Result<(), Diverged> {
+    let span = t_end - t;
+    if span <= 0.0 {
+        return Ok(());
+    }
+    let n = ((span / h) - 1e-9).ceil().max(1.0) as u64;
+    for k in 0..n {
+        let t_k = t + k as f64 * h;
+        let step = if k + 1 == n { t_end - t_k } else { h };
+        let next = rk4_step(system, state, inputs, step).ok_or_else(|| Diverged {
+            time: t_k,
+            reason: "the inertia matrix is not positive definite".into(),
+        })?;
+        if !next.is_finite() {
+            return Err(Diverged { time: t_k, reason: format!("the state became non-finite in the step from t = {t_k} s") });
+        }
+        if let Some(i) = next.theta_dot.iter().position(|w| w.abs() > DIVERGENCE_SPEED) {
+            return Err(Diverged {
+                time: t_k,
+                reason: format!(
+                    "joint {} speed {} rad/s exceeds {DIVERGENCE_SPEED} rad/s in the step from t = {t_k} s: the motion diverged",
+                    i + 1,
+                    next.theta_dot[i]
+                ),
+            });
+        }
+        *state = next;
+    }
+    Ok(())
+}

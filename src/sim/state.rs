@@ -1,0 +1,95 @@
+//! What the integrator carries from step to step.
+
+use crate::robot::drive::MotorInputs;
+use crate::robot::system::{Evaluation, RobotSystem};
+use crate::robot::{Vec6, N_JOINTS};
+
+/// The continuous state: physical joint angles and speeds, plus three energy integrals
+/// integrated with the same scheme so that they are consistent with the motion.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct State {
+    /// Physical joint angles (rad), `theta3 = J2 + J3`.
+    pub theta: Vec6,
+    /// Physical joint speeds (rad/s).
+    pub theta_dot: Vec6,
+    /// Work done by the six driving torques on the motor shafts since the start (J).
+    pub drive_work: f64,
+    /// Energy dissipated by friction since the start (J): the internal friction model
+    /// minus the work of the friction inputs.
+    pub friction_loss: f64,
+    /// Work done on the arm by the hard stops since the start (J).
+    pub stop_work: f64,
+}
+
+/// Time derivative of a [`State`].
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Rate {
+    pub theta: Vec6,
+    pub theta_dot: Vec6,
+    pub drive_power: f64,
+    pub friction_power: f64,
+    pub stop_power: f64,
+}
+
+impl State {
+    pub fn at_rest(theta: Vec6, theta_dot: Vec6) -> Self {
+        State { theta, theta_dot, drive_work: 0.0, friction_loss: 0.0, stop_work: 0.0 }
+    }
+
+    /// `self + h * rate`.
+    #[inline]
+    pub fn advanced(&self, h: f64, rate: &Rate) -> State {
+        State {
+            theta: self.theta + rate.theta * h,
+            theta_dot: self.theta_dot + rate.theta_dot * h,
+            drive_work: self.drive_work + rate.drive_power * h,
+            friction_loss: self.friction_loss + rate.friction_power * h,
+            stop_work: self.stop_work + rate.stop_power * h,
+        }
+    }
+
+    pub fn is_finite(&self) -> bool {
+        self.theta.iter().chain(self.theta_dot.iter()).all(|v| v.is_finite())
+            && self.drive_work.is_finite()
+            && self.friction_loss.is_finite()
+            && self.stop_work.is_finite()
+    }
+}
+
+impl Rate {
+    /// The rate of change of `state` under `inputs`, with the evaluation it came from.
+    #[inline]
+    pub fn of(system: &RobotSystem, state: &State, inputs: &MotorInputs) -> Option<(Rate, Evaluation)> {
+        let e = system.evaluate(&state.theta, &state.theta_dot, inputs)?;
+        let mut drive_power = 0.0;
+        let mut friction_power = 0.0;
+        for i in 0..N_JOINTS {
+            let w = e.drive.motor_speed[i];
+            drive_power += inputs.drive_torque[i] * w;
+            friction_power += (e.drive.friction[i] - inputs.friction_torque[i]) * w;
+        }
+        let rate = Rate {
+            theta: state.theta_dot,
+            theta_dot: e.theta_ddot,
+            drive_power,
+            friction_power,
+            stop_power: e.stop_torque.dot(&state.theta_dot),
+        };
+        Some((rate, e))
+    }
+
+    /// Weighted sum `(a + 2b + 2c + d) / 6` of RK4.
+    #[inline]
+    pub(crate) fn rk4_mean(a: &Rate, b: &Rate, c: &Rate, d: &Rate) -> Rate {
+        let mix = |x: &Vec6, y: &Vec6, z: &Vec6, w: &Vec6| (x + (y + z) * 2.0 + w) / 6.0;
+        let mix1 = |x: f64, y: f64, z: f64, w: f64| (x + 2.0 * (y + z) + w) / 6.0;
+        Rate {
+            theta: mix(&a.theta, &b.theta, &c.theta, &d.theta),
+            theta_dot: mix(&a.theta_dot, &b.theta_dot, &c.theta_dot, &d.theta_dot),
+            drive_power: mix1(a.drive_power, b.drive_power, c.drive_power, d.drive_power),
+            friction_power: mix1(a.friction_power, b.friction_power, c.friction_power, d.friction_power),
+            stop_power: mix1(a.stop_power, b.stop_power, c.stop_power, d.stop_power),
+        }
+    }
+}
+

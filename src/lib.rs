@@ -8,4 +8,5 @@
 pub mod fmi2;
 pub mod model_description;
 pub mod robot;
+pub mod sim;
 pub mod variables;

@@ -698,13 +698,15 @@ struct UnknownXml {
     dependencies_kind: Option<String>,
 }
 
-#[cfg(test)]
-mod tests {
-    use super::*;
-    use crate::fmi2::{ModelError, StepOutcome};
-    use crate::variables::{BaseUnit, DisplayUnit};
+/// A small model with one variable of every kind the robot uses (value references
+/// deliberately not equal to positions), for tests of the modelDescription and of
+/// the packager without the robot.
+#[doc(hidden)]
+pub mod testing {
+    use crate::fmi2::{FmuModel, ModelError, StepOutcome};
+    use crate::variables::*;
 
-    const RAD: Unit = Unit {
+    pub const RAD: Unit = Unit {
         name: "rad",
         base: BaseUnit {
             kg: 0,
@@ -719,7 +721,7 @@ mod tests {
             offset: 0.0,
         }),
     };
-    const NM: Unit = Unit {
+    pub const NM: Unit = Unit {
         name: "N.m",
         base: BaseUnit {
             kg: 1,
@@ -730,7 +732,7 @@ mod tests {
         },
         display: None,
     };
-    const SEC: Unit = Unit {
+    pub const SEC: Unit = Unit {
         name: "s",
         base: BaseUnit {
             kg: 0,
@@ -742,7 +744,7 @@ mod tests {
         display: None,
     };
 
-    fn var(name: &str, vr: u32, causality: Causality, variability: Variability) -> Variable {
+    pub fn var(name: &str, vr: u32, causality: Causality, variability: Variability) -> Variable {
         Variable {
             name: name.to_string(),
             value_reference: vr,
@@ -760,7 +762,7 @@ mod tests {
     }
 
     /// Value references deliberately not equal to positions, and listed out of order.
-    fn dummy_table() -> Vec<Variable> {
+    pub fn dummy_table() -> Vec<Variable> {
         use Causality as C;
         use Variability as V;
         vec![
@@ -815,7 +817,7 @@ mod tests {
     }
 
     #[derive(Clone)]
-    struct Dummy;
+    pub struct Dummy;
 
     impl FmuModel for Dummy {
         const MODEL_IDENTIFIER: &'static str = "Dummy";
@@ -866,6 +868,13 @@ mod tests {
             Ok(Dummy)
         }
     }
+
+}
+
+#[cfg(test)]
+mod tests {
+    use super::testing::*;
+    use super::*;
 
     /// Parses the XML back with quick-xml's reader: every element as
     /// (path from the root joined by '/', attributes), in document order.

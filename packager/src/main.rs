@@ -1,1 +1,278 @@
-fn main() {}
+//! `packager --lib <libfanuc_am100ib.so> --out <dir> [--repo <dir>] [--no-update-committed]`
+//!
+//! Builds `<out>/FanucAM100iB.fmu` (and the unpacked tree `<out>/FanucAM100iB/`):
+//! `modelDescription.xml` rendered from the variable table, the shared library as
+//! `binaries/linux64/<modelIdentifier>.so`, the URDF in `resources/` and the HTML
+//! documentation in `documentation/`. Also refreshes the committed copy
+//! `<repo>/modelDescription/modelDescription.xml` unless `--no-update-committed`.
+
+mod archive;
+mod docs;
+
+use std::fs;
+use std::path::{Path, PathBuf};
+use std::process::ExitCode;
+
+use fanuc_am100ib::fmi2::FmuModel;
+use fanuc_am100ib::model_description;
+
+/// The committed copy of the modelDescription, relative to the repository root.
+pub const COMMITTED_COPY: &str = "modelDescription/modelDescription.xml";
+
+#[derive(Debug)]
+struct Options {
+    lib: PathBuf,
+    out: PathBuf,
+    repo: PathBuf,
+    update_committed: bool,
+}
+
+const USAGE: &str =
+    "usage: packager --lib <path to libfanuc_am100ib.so> --out <dir> [--repo <dir>] [--no-update-committed]";
+
+fn parse_args(args: impl Iterator<Item = String>) -> Result<Options, String> {
+    let mut lib = None;
+    let mut out = None;
+    let mut repo = PathBuf::from(concat!(env!("CARGO_MANIFEST_DIR"), "/.."));
+    let mut update_committed = true;
+    let mut args = args.peekable();
+    while let Some(arg) = args.next() {
+        let mut value = |name: &str| args.next().ok_or(format!("{name} needs a value"));
+        match arg.as_str() {
+            "--lib" => lib = Some(PathBuf::from(value("--lib")?)),
+            "--out" => out = Some(PathBuf::from(value("--out")?)),
+            "--repo" => repo = PathBuf::from(value("--repo")?),
+            "--no-update-committed" => update_committed = false,
+            "-h" | "--help" => return Err(USAGE.to_string()),
+            other => return Err(format!("unknown argument {other}\n{USAGE}")),
+        }
+    }
+    Ok(Options {
+        lib: lib.ok_or(format!("--lib is required\n{USAGE}"))?,
+        out: out.ok_or(format!("--out is required\n{USAGE}"))?,
+        repo,
+        update_committed,
+    })
+}
+
+/// What [`package`] produced.
+#[derive(Debug)]
+pub struct Packaged {
+    pub fmu: PathBuf,
+    /// `Some(true)` when the committed copy was rewritten, `Some(false)` when it was
+    /// already current, `None` when it was not looked at.
+    pub committed_updated: Option<bool>,
+    /// True when the committed copy differs from this build's modelDescription.
+    pub committed_stale: bool,
+}
+
+/// Packages model `M` with the shared library `lib` and the given URDF text.
+pub fn package<M: FmuModel>(
+    lib: &Path,
+    out: &Path,
+    repo: Option<&Path>,
+    update_committed: bool,
+    urdf: &str,
+) -> Result<Packaged, String> {
+    let problems = model_description::problems::<M>();
+    if !problems.is_empty() {
+        return Err(format!(
+            "the variable table breaks FMI 2.0 rules:\n  {}",
+            problems.join("\n  ")
+        ));
+    }
+    let so = fs::read(lib).map_err(|e| format!("cannot read --lib {}: {e}", lib.display()))?;
+    if !so.starts_with(b"\x7fELF") {
+        return Err(format!("{} is not an ELF shared library", lib.display()));
+    }
+
+    let id = M::MODEL_IDENTIFIER;
+    let xml = model_description::render::<M>();
+    let unpacked = out.join(id);
+    if unpacked.exists() {
+        fs::remove_dir_all(&unpacked)
+            .map_err(|e| format!("cannot clear {}: {e}", unpacked.display()))?;
+    }
+    let html = docs::index_html::<M>();
+    let files: [(String, &[u8]); 4] = [
+        ("modelDescription.xml".to_string(), xml.as_bytes()),
+        (format!("binaries/linux64/{id}.so"), &so),
+        (format!("resources/{id}.urdf"), urdf.as_bytes()),
+        ("documentation/index.html".to_string(), html.as_bytes()),
+    ];
+    for (name, bytes) in &files {
+        write_file(&unpacked.join(name), bytes)?;
+    }
+    let fmu = out.join(format!("{id}.fmu"));
+    archive::zip_dir(&unpacked, &fmu)
+        .map_err(|e| format!("cannot write {}: {e}", fmu.display()))?;
+
+    let (mut committed_updated, mut committed_stale) = (None, false);
+    if let Some(repo) = repo {
+        let committed = repo.join(COMMITTED_COPY);
+        let current = fs::read_to_string(&committed).ok();
+        let same = current.as_deref() == Some(xml.as_str());
+        if update_committed {
+            if !same {
+                write_file(&committed, xml.as_bytes())?;
+            }
+            committed_updated = Some(!same);
+        } else {
+            committed_stale = !same;
+        }
+    }
+    Ok(Packaged {
+        fmu,
+        committed_updated,
+        committed_stale,
+    })
+}
+
+fn write_file(path: &Path, bytes: &[u8]) -> Result<(), String> {
+    if let Some(dir) = path.parent() {
+        fs::create_dir_all(dir).map_err(|e| format!("cannot create {}: {e}", dir.display()))?;
+    }
+    fs::write(path, bytes).map_err(|e| format!("cannot write {}: {e}", path.display()))
+}
+
+// Interim, until `fanuc_am100ib::fmu::RobotFmu` and `robot::urdf::to_urdf` land:
+// package the test model so that the pipeline can be exercised end to end.
+type Model = fanuc_am100ib::model_description::testing::Dummy;
+fn model_urdf() -> String {
+    "<?xml version=\"1.0\"?>\n<robot name=\"placeholder\"/>\n".to_string()
+}
+
+fn main() -> ExitCode {
+    let opts = match parse_args(std::env::args().skip(1)) {
+        Ok(o) => o,
+        Err(e) => {
+            eprintln!("packager: {e}");
+            return ExitCode::from(2);
+        }
+    };
+    let urdf = model_urdf();
+    match package::<Model>(
+        &opts.lib,
+        &opts.out,
+        Some(&opts.repo),
+        opts.update_committed,
+        &urdf,
+    ) {
+        Ok(p) => {
+            match p.committed_updated {
+                Some(true) => eprintln!(
+                    "packager: updated {COMMITTED_COPY}: the FMU's interface changed, commit it"
+                ),
+                _ if p.committed_stale => eprintln!(
+                    "packager: warning: {COMMITTED_COPY} differs from this build's modelDescription.xml \
+                     (not updated: --no-update-committed); run build/fmu and commit it"
+                ),
+                _ => {}
+            }
+            println!("{}", p.fmu.display());
+            ExitCode::SUCCESS
+        }
+        Err(e) => {
+            eprintln!("packager: {e}");
+            ExitCode::FAILURE
+        }
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use fanuc_am100ib::model_description::testing::Dummy;
+
+    fn scratch(name: &str) -> PathBuf {
+        let dir = std::env::temp_dir().join(format!("packager-{name}-{}", std::process::id()));
+        let _ = fs::remove_dir_all(&dir);
+        fs::create_dir_all(&dir).unwrap();
+        dir
+    }
+
+    #[test]
+    fn packages_an_fmu_and_keeps_the_committed_copy_current() {
+        let dir = scratch("package");
+        let lib = dir.join("libdummy.so");
+        fs::write(&lib, b"\x7fELF fake").unwrap();
+        let out = dir.join("out");
+        let repo = dir.join("repo");
+
+        let p = package::<Dummy>(&lib, &out, Some(&repo), false, "<robot/>").unwrap();
+        assert!(p.committed_stale, "no committed copy yet");
+        assert!(
+            !repo.join(COMMITTED_COPY).exists(),
+            "--no-update-committed writes nothing"
+        );
+
+        let p = package::<Dummy>(&lib, &out, Some(&repo), true, "<robot/>").unwrap();
+        assert_eq!(p.committed_updated, Some(true));
+        let p = package::<Dummy>(&lib, &out, Some(&repo), true, "<robot/>").unwrap();
+        assert_eq!(
+            p.committed_updated,
+            Some(false),
+            "unchanged the second time"
+        );
+        assert_eq!(
+            fs::read_to_string(repo.join(COMMITTED_COPY)).unwrap(),
+            model_description::render::<Dummy>()
+        );
+
+        let mut zip = zip::ZipArchive::new(fs::File::open(&p.fmu).unwrap()).unwrap();
+        let names: Vec<String> = zip.file_names().map(String::from).collect();
+        assert_eq!(
+            names,
+            [
+                "binaries/linux64/Dummy.so",
+                "documentation/index.html",
+                "modelDescription.xml",
+                "resources/Dummy.urdf"
+            ]
+        );
+        let mut md = String::new();
+        std::io::Read::read_to_string(&mut zip.by_name("modelDescription.xml").unwrap(), &mut md)
+            .unwrap();
+        assert_eq!(md, model_description::render::<Dummy>());
+        fs::remove_dir_all(&dir).unwrap();
+    }
+
+    #[test]
+    fn refuses_a_library_that_is_not_elf() {
+        let dir = scratch("not-elf");
+        let lib = dir.join("lib.so");
+        fs::write(&lib, b"text").unwrap();
+        let err = package::<Dummy>(&lib, &dir, None, false, "").unwrap_err();
+        assert!(err.contains("not an ELF"), "{err}");
+        fs::remove_dir_all(&dir).unwrap();
+    }
+
+    #[test]
+    fn arguments() {
+        let args = |a: &[&str]| parse_args(a.iter().map(|s| s.to_string()));
+        let o = args(&["--lib", "a.so", "--out", "o", "--no-update-committed"]).unwrap();
+        assert_eq!(
+            (o.lib, o.out, o.update_committed),
+            (PathBuf::from("a.so"), PathBuf::from("o"), false)
+        );
+        assert!(args(&["--out", "o"])
+            .unwrap_err()
+            .contains("--lib is required"));
+        assert!(args(&["--lib"]).unwrap_err().contains("needs a value"));
+        assert!(args(&["--bogus"]).unwrap_err().contains("unknown argument"));
+    }
+
+    #[test]
+    fn documentation_lists_every_variable() {
+        let html = docs::index_html::<Dummy>();
+        for v in Dummy::variables() {
+            assert!(
+                html.contains(&format!("<code>{}</code>", docs::esc(&v.name))),
+                "{}",
+                v.name
+            );
+        }
+        assert!(html.contains("theta3 = J2 + J3"));
+        assert!(docs::fmpy_example::<Dummy>().contains("\"drive[1].torque\""));
+    }
+}

@@ -1,0 +1,301 @@
+//! `documentation/index.html` of the FMU, rendered from the variable table: what
+//! the FMU is, its conventions, every variable with unit, causality and
+//! description (parameters' descriptions carry their source), and how to use it
+//! from FMPy.
+
+use fanuc_am100ib::fmi2::FmuModel;
+use fanuc_am100ib::model_description::{sorted_variables, xml_double};
+use fanuc_am100ib::variables::{Causality, Start, Variable};
+
+/// Escapes text for HTML element content and attribute values.
+pub fn esc(s: &str) -> String {
+    let mut out = String::with_capacity(s.len());
+    for c in s.chars() {
+        match c {
+            '&' => out.push_str("&amp;"),
+            '<' => out.push_str("&lt;"),
+            '>' => out.push_str("&gt;"),
+            '"' => out.push_str("&quot;"),
+            '\'' => out.push_str("&#39;"),
+            c => out.push(c),
+        }
+    }
+    out
+}
+
+/// The start value as written in SI, and in the display unit when there is one.
+fn start_text(v: &Variable) -> String {
+    match v.start {
+        None => String::new(),
+        Some(Start::Real(x)) => {
+            let si = xml_double(x);
+            match v.unit.and_then(|u| u.display) {
+                Some(d) => {
+                    let shown = d.factor * x + d.offset;
+                    format!("{si} ({} {})", trim_display(shown), d.name)
+                }
+                None => si,
+            }
+        }
+        Some(Start::Integer(i)) => i.to_string(),
+        Some(Start::Boolean(b)) => b.to_string(),
+    }
+}
+
+/// A display-unit value to 6 significant decimals, without trailing zeros.
+fn trim_display(x: f64) -> String {
+    let s = format!("{x:.6}");
+    let s = s.trim_end_matches('0').trim_end_matches('.');
+    if s == "-0" {
+        "0".to_string()
+    } else {
+        s.to_string()
+    }
+}
+
+fn range_text(v: &Variable) -> String {
+    match (v.min, v.max) {
+        (None, None) => String::new(),
+        (lo, hi) => format!(
+            "{} .. {}",
+            lo.map(xml_double).unwrap_or_default(),
+            hi.map(xml_double).unwrap_or_default()
+        ),
+    }
+}
+
+fn unit_text(v: &Variable) -> String {
+    match v.unit {
+        None => String::new(),
+        Some(u) => match u.display {
+            Some(d) => format!("{} (display {})", u.name, d.name),
+            None => u.name.to_string(),
+        },
+    }
+}
+
+/// One table of variables; `None` when no variable has one of `causalities`.
+fn variable_table(title: &str, intro: &str, vars: &[&Variable]) -> Option<String> {
+    if vars.is_empty() {
+        return None;
+    }
+    let mut h = format!(
+        "<h2 id=\"{}\">{}</h2>\n<p>{}</p>\n<table>\n<tr><th>name</th><th>vr</th><th>type</th>\
+         <th>variability</th><th>unit</th><th>start</th><th>min .. max</th><th>description</th></tr>\n",
+        esc(&title.to_lowercase().replace(' ', "-")),
+        esc(title),
+        intro
+    );
+    for v in vars {
+        h.push_str(&format!(
+            "<tr><td><code>{}</code></td><td>{}</td><td>{:?}</td><td>{:?}</td><td>{}</td><td>{}</td><td>{}</td><td>{}</td></tr>\n",
+            esc(&v.name),
+            v.value_reference,
+            v.var_type,
+            v.variability,
+            esc(&unit_text(v)),
+            esc(&start_text(v)),
+            esc(&range_text(v)),
+            esc(&v.description)
+        ));
+    }
+    h.push_str("</table>\n");
+    Some(h)
+}
+
+/// The pasteable FMPy example, with the FMU's real input names.
+pub fn fmpy_example<M: FmuModel>() -> String {
+    let variables = sorted_variables::<M>();
+    let inputs: Vec<&str> = variables
+        .iter()
+        .filter(|v| v.causality == Causality::Input)
+        .map(|v| v.name.as_str())
+        .collect();
+    let outputs: Vec<&str> = variables
+        .iter()
+        .filter(|v| v.causality == Causality::Output)
+        .map(|v| v.name.as_str())
+        .take(3)
+        .collect();
+    let (_, stop, _) = M::default_experiment();
+    let zeros = vec!["0.0"; inputs.len()].join(", ");
+    format!(
+        r#"import numpy as np
+from fmpy import simulate_fmu
+
+fmu = "{id}.fmu"
+inputs = {inputs:?}
+# Input table: time plus one column per input; here every input is held at zero
+# (no motor torque), so the arm moves under gravity alone.
+signals = np.array([(0.0, {zeros}), ({stop}, {zeros})],
+                   dtype=[("time", np.float64)] + [(name, np.float64) for name in inputs])
+result = simulate_fmu(fmu, input=signals, output={outputs:?})
+print(result[-1])
+"#,
+        id = M::MODEL_IDENTIFIER,
+        stop = xml_double(stop),
+    )
+}
+
+/// The whole `index.html`.
+pub fn index_html<M: FmuModel>() -> String {
+    let variables = sorted_variables::<M>();
+    let pick = |cs: &[Causality]| -> Vec<&Variable> {
+        variables
+            .iter()
+            .filter(|v| cs.contains(&v.causality))
+            .collect()
+    };
+    let (start, stop, step) = M::default_experiment();
+    let mut h = String::new();
+    h.push_str(&format!(
+        "<!DOCTYPE html>\n<html lang=\"en\">\n<head>\n<meta charset=\"utf-8\">\n<title>{name}</title>\n<style>\n\
+         body {{ font-family: sans-serif; max-width: 72em; margin: 1em auto; padding: 0 1em; }}\n\
+         table {{ border-collapse: collapse; margin-bottom: 1.5em; }}\n\
+         th, td {{ border: 1px solid #bbb; padding: 0.2em 0.5em; text-align: left; vertical-align: top; }}\n\
+         th {{ background: #eee; }}\npre {{ background: #f6f6f6; padding: 0.8em; overflow-x: auto; }}\n\
+         </style>\n</head>\n<body>\n<h1>{name}</h1>\n<p>{desc}</p>\n",
+        name = esc(M::MODEL_NAME),
+        desc = esc(M::DESCRIPTION)
+    ));
+    h.push_str(&format!(
+        "<p>FMI 2.0 co-simulation FMU, model identifier <code>{id}</code>, \
+         binary <code>binaries/linux64/{id}.so</code>. The robot's URDF (geometry and the default \
+         inertial parameters) is in <code>resources/{id}.urdf</code>. Default experiment: \
+         start {start} s, stop {stop} s, communication step {step} s; the FMU accepts any \
+         communication step size.</p>\n",
+        id = esc(M::MODEL_IDENTIFIER),
+        start = xml_double(start),
+        stop = xml_double(stop),
+        step = xml_double(step)
+    ));
+    h.push_str(CONVENTIONS);
+    let sections = [
+        (
+            "Inputs",
+            "Set by the master before every step.",
+            pick(&[Causality::Input]),
+        ),
+        (
+            "Outputs",
+            "Valid after initialization and after every step.",
+            pick(&[Causality::Output]),
+        ),
+        (
+            "Parameters",
+            "Set before initialization (tunable ones also between steps). Each description \
+             ends with where its default comes from; estimates can be replaced by identified \
+             values without rebuilding the FMU.",
+            pick(&[Causality::Parameter]),
+        ),
+        (
+            "Calculated parameters",
+            "Computed by the FMU from the parameters during initialization.",
+            pick(&[Causality::CalculatedParameter]),
+        ),
+        (
+            "Other variables",
+            "Local and independent variables.",
+            pick(&[Causality::Local, Causality::Independent]),
+        ),
+    ];
+    for (title, intro, vars) in &sections {
+        if let Some(t) = variable_table(title, intro, vars) {
+            h.push_str(&t);
+        }
+    }
+    h.push_str(&units_table(&variables));
+    h.push_str("<h2 id=\"fmpy\">Using the FMU from FMPy</h2>\n<p>With <code>pip install fmpy numpy</code>:</p>\n<pre><code>");
+    h.push_str(&esc(&fmpy_example::<M>()));
+    h.push_str("</code></pre>\n</body>\n</html>\n");
+    h
+}
+
+fn units_table(variables: &[Variable]) -> String {
+    let mut units: Vec<_> = variables.iter().filter_map(|v| v.unit).collect();
+    units.sort_by_key(|u| u.name);
+    units.dedup_by_key(|u| u.name);
+    if units.is_empty() {
+        return String::new();
+    }
+    let mut h = String::from(
+        "<h2 id=\"units\">Units</h2>\n<p>Values are exchanged in SI units; the display unit is \
+         what tools show (display = factor &#215; value + offset).</p>\n<table>\n\
+         <tr><th>unit</th><th>SI base</th><th>display unit</th><th>factor</th><th>offset</th></tr>\n",
+    );
+    for u in units {
+        let b = u.base;
+        let base: Vec<String> = [
+            ("kg", b.kg),
+            ("m", b.m),
+            ("s", b.s),
+            ("A", b.a),
+            ("rad", b.rad),
+        ]
+        .iter()
+        .filter(|(_, e)| *e != 0)
+        .map(|(n, e)| {
+            if *e == 1 {
+                n.to_string()
+            } else {
+                format!("{n}^{e}")
+            }
+        })
+        .collect();
+        let (dn, df, doff) = match u.display {
+            Some(d) => (
+                d.name.to_string(),
+                xml_double(d.factor),
+                xml_double(d.offset),
+            ),
+            None => (String::new(), String::new(), String::new()),
+        };
+        h.push_str(&format!(
+            "<tr><td>{}</td><td>{}</td><td>{}</td><td>{}</td><td>{}</td></tr>\n",
+            esc(u.name),
+            esc(&base.join(" ")),
+            esc(&dn),
+            df,
+            doff
+        ));
+    }
+    h.push_str("</table>\n");
+    h
+}
+
+const CONVENTIONS: &str = r#"<h2 id="conventions">Conventions</h2>
+<ul>
+<li><b>Joint angles</b> are given in the controller's (teach pendant's) convention, as in the
+paper's tables: J3 is the forearm angle relative to the horizontal, not relative to the upper
+arm. The physical angle of the J3 axis is <code>theta3 = J2 + J3</code>; the J3 motor and gear
+act on that physical axis. All other joints: physical angle = controller angle. The start value
+of each joint angle output is its initial angle.</li>
+<li><b>Zero pose</b>: upper arm vertical, forearm horizontal, wrist straight, flange pointing
+along +X.</li>
+<li><b>WORLD frame</b>: the robot's WORLD frame, as used by the teach pendant and the paper's
+tables, with its origin on the J1 axis at the height of the J2 axis (0.450 m above the base
+plate), z up. TCP position and velocity outputs are in this frame.</li>
+<li><b>Drive train</b>: the torque inputs act on the motor shafts; each joint is driven
+through its gear ratio. An external friction torque input is added algebraically to the
+driving torque on the same motor shaft (see the inputs' descriptions for the sign).</li>
+<li><b>Units</b>: every value is exchanged in SI units (rad, m, s, N.m, W, J); angles are
+displayed in degrees and lengths in millimetres.</li>
+</ul>
+"#;
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn escapes_markup() {
+        assert_eq!(esc("a<b & \"c\"'"), "a&lt;b &amp; &quot;c&quot;&#39;");
+    }
+
+    #[test]
+    fn display_values_are_trimmed() {
+        assert_eq!(trim_display(90.0000000001), "90");
+        assert_eq!(trim_display(-0.0000001), "0");
+        assert_eq!(trim_display(28.64788975654116), "28.64789");
+    }
+}

@@ -1,0 +1,94 @@
+"""The built FMU as FMPy sees it: valid, complete, exporting the FMI 2.0 API."""
+import zipfile
+
+import numpy as np
+from elftools.elf.elffile import ELFFile
+from fmpy import simulate_fmu
+from fmpy.validation import validate_fmu
+
+# FMI 2.0: the 25 common functions and the 9 of co-simulation.
+FMI2_FUNCTIONS = {
+    "fmi2GetTypesPlatform", "fmi2GetVersion", "fmi2SetDebugLogging",
+    "fmi2Instantiate", "fmi2FreeInstance",
+    "fmi2SetupExperiment", "fmi2EnterInitializationMode", "fmi2ExitInitializationMode",
+    "fmi2Terminate", "fmi2Reset",
+    "fmi2GetReal", "fmi2GetInteger", "fmi2GetBoolean", "fmi2GetString",
+    "fmi2SetReal", "fmi2SetInteger", "fmi2SetBoolean", "fmi2SetString",
+    "fmi2GetFMUstate", "fmi2SetFMUstate", "fmi2FreeFMUstate",
+    "fmi2SerializedFMUstateSize", "fmi2SerializeFMUstate", "fmi2DeSerializeFMUstate",
+    "fmi2GetDirectionalDerivative",
+    "fmi2SetRealInputDerivatives", "fmi2GetRealOutputDerivatives",
+    "fmi2DoStep", "fmi2CancelStep",
+    "fmi2GetStatus", "fmi2GetRealStatus", "fmi2GetIntegerStatus",
+    "fmi2GetBooleanStatus", "fmi2GetStringStatus",
+}
+
+
+def exported_functions(path):
+    """Names of the functions the shared library defines in its dynamic symbol table."""
+    with open(path, "rb") as f:
+        dynsym = ELFFile(f).get_section_by_name(".dynsym")
+        assert dynsym is not None, f"{path} has no dynamic symbol table"
+        return {
+            s.name
+            for s in dynsym.iter_symbols()
+            if s["st_shndx"] != "SHN_UNDEF"
+            and s["st_info"]["type"] == "STT_FUNC"
+            and s["st_info"]["bind"] in ("STB_GLOBAL", "STB_WEAK")
+        }
+
+
+def test_fmi2_function_list_has_34_entries():
+    assert len(FMI2_FUNCTIONS) == 34
+
+
+def test_validate_fmu_finds_no_problems(fmu_path):
+    assert validate_fmu(fmu_path) == []
+
+
+def test_fmu_is_cosimulation_2_0(model_description):
+    assert model_description.fmiVersion == "2.0"
+    assert model_description.coSimulation is not None
+    assert model_description.modelExchange is None
+    assert model_description.coSimulation.modelIdentifier == "FanucAM100iB"
+
+
+def test_binary_exports_exactly_the_fmi2_functions(fmu_binary):
+    exported = exported_functions(fmu_binary)
+    missing = sorted(FMI2_FUNCTIONS - exported)
+    extra = sorted(exported - FMI2_FUNCTIONS)
+    assert (missing, extra) == ([], [])
+
+
+def test_archive_contents(fmu_path, model_description):
+    identifier = model_description.coSimulation.modelIdentifier
+    with zipfile.ZipFile(fmu_path) as z:
+        names = set(z.namelist())
+        assert all(i.compress_type == zipfile.ZIP_DEFLATED for i in z.infolist())
+        assert z.read("documentation/index.html").startswith(b"<!DOCTYPE html>")
+    assert {
+        "modelDescription.xml",
+        f"binaries/linux64/{identifier}.so",
+        f"resources/{identifier}.urdf",
+        "documentation/index.html",
+    } <= names
+
+
+def test_model_description_equals_committed_copy(fmu_path, repo_root):
+    committed = repo_root / "modelDescription" / "modelDescription.xml"
+    with zipfile.ZipFile(fmu_path) as z:
+        inside = z.read("modelDescription.xml")
+    assert committed.is_file(), f"{committed} is missing: run build/fmu and commit it"
+    assert inside == committed.read_bytes(), (
+        "modelDescription/modelDescription.xml is stale: run build/fmu and commit it"
+    )
+
+
+def test_default_experiment_simulates(fmu_path, model_description):
+    experiment = model_description.defaultExperiment
+    result = simulate_fmu(fmu_path)  # the DefaultExperiment, inputs at their start values
+    assert len(result) >= 2
+    assert result["time"][0] == experiment.startTime
+    assert np.isclose(result["time"][-1], experiment.stopTime)
+    for name in result.dtype.names:
+        assert np.all(np.isfinite(result[name])), name

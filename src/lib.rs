@@ -6,6 +6,7 @@
 //! - [`fmi2`]: the generic FMI 2.0 layer, joined to a model by [`fmi2::FmuModel`].
 //! - [`model_description`]: `modelDescription.xml` rendered from the variable table.
 pub mod fmi2;
+pub mod fmu;
 pub mod model_description;
 pub mod robot;
 pub mod sim;

@@ -5,19 +5,29 @@
 //! [`controller_forces_to_physical`]). The damper acts only while a joint is past its
 //! limit, and the stop only ever pushes back: it never pulls a joint that is leaving
 //! the stop (the torque is clamped at zero), so it stores no energy once released.
+//! The damping ramps in over the first [`DAMPING_RAMP`] of penetration: a joint that
+//! reaches a stop at speed would otherwise meet a jump in torque (`damping * speed`),
+//! which costs RK4 its order at every contact.
 
 use super::joints::{controller_forces_to_physical, physical_to_controller};
 use super::params::{JointLimits, RobotParams};
 use super::{Vec6, N_JOINTS};
 
+/// Penetration (rad) over which the stop damping ramps in linearly: 0.5 mrad (0.03 deg),
+/// a small fraction of the ~2 mrad a stop yields under the full static load of J2.
+pub const DAMPING_RAMP: f64 = 5e-4;
+
 /// Torque of one stop on its controller coordinate (N.m), from the controller angle
 /// `j` (rad) and speed `jd` (rad/s).
 #[inline]
 pub fn stop_torque(lim: &JointLimits, j: f64, jd: f64) -> f64 {
+    let damping = |depth: f64| lim.stop_damping * (depth / DAMPING_RAMP).min(1.0) * jd;
     if j > lim.upper {
-        (-lim.stop_stiffness * (j - lim.upper) - lim.stop_damping * jd).min(0.0)
+        let depth = j - lim.upper;
+        (-lim.stop_stiffness * depth - damping(depth)).min(0.0)
     } else if j < lim.lower {
-        (lim.stop_stiffness * (lim.lower - j) - lim.stop_damping * jd).max(0.0)
+        let depth = lim.lower - j;
+        (lim.stop_stiffness * depth - damping(depth)).max(0.0)
     } else {
         0.0
     }

@@ -4,7 +4,7 @@
 //! from FMPy.
 
 use fanuc_am100ib::fmi2::FmuModel;
-use fanuc_am100ib::model_description::{sorted_variables, xml_double};
+use fanuc_am100ib::model_description::{sorted_variables, variability_str, xml_double};
 use fanuc_am100ib::variables::{Causality, Start, Variable};
 
 /// Escapes text for HTML element content and attribute values.
@@ -88,11 +88,11 @@ fn variable_table(title: &str, intro: &str, vars: &[&Variable]) -> Option<String
     );
     for v in vars {
         h.push_str(&format!(
-            "<tr><td><code>{}</code></td><td>{}</td><td>{:?}</td><td>{:?}</td><td>{}</td><td>{}</td><td>{}</td><td>{}</td></tr>\n",
+            "<tr><td><code>{}</code></td><td>{}</td><td>{:?}</td><td>{}</td><td>{}</td><td>{}</td><td>{}</td><td>{}</td></tr>\n",
             esc(&v.name),
             v.value_reference,
             v.var_type,
-            v.variability,
+            variability_str(v.variability),
             esc(&unit_text(v)),
             esc(&start_text(v)),
             esc(&range_text(v)),
@@ -117,23 +117,22 @@ pub fn fmpy_example<M: FmuModel>() -> String {
         .map(|v| v.name.as_str())
         .take(3)
         .collect();
-    let (_, stop, _) = M::default_experiment();
-    let zeros = vec!["0.0"; inputs.len()].join(", ");
     format!(
         r#"import numpy as np
 from fmpy import simulate_fmu
 
 fmu = "{id}.fmu"
 inputs = {inputs:?}
-# Input table: time plus one column per input; here every input is held at zero
-# (no motor torque), so the arm moves under gravity alone.
-signals = np.array([(0.0, {zeros}), ({stop}, {zeros})],
-                   dtype=[("time", np.float64)] + [(name, np.float64) for name in inputs])
+# Input table: a time column plus one column per input. Here every input is held
+# at zero (no motor torque) from the start to the stop time of the default
+# experiment, so the arm moves under gravity alone.
+signals = np.zeros(2, dtype=[("time", np.float64)] + [(name, np.float64) for name in inputs])
+signals["time"] = [0.0, {stop}]
 result = simulate_fmu(fmu, input=signals, output={outputs:?})
-print(result[-1])
+print(result[-1])  # SI units
 "#,
         id = M::MODEL_IDENTIFIER,
-        stop = xml_double(stop),
+        stop = xml_double(M::default_experiment().1),
     )
 }
 

@@ -32,7 +32,7 @@ def repo_root():
 
 @pytest.fixture(scope="session")
 def fmu_path():
-    path = pathlib.Path(os.environ.get("FANUC_FMU", DEFAULT_FMU))
+    path = pathlib.Path(os.environ.get("FANUC_FMU") or DEFAULT_FMU)
     if not path.is_file():
         pytest.fail(f"{path} does not exist: run build/fmu (or build/test) first")
     return str(path)

@@ -135,11 +135,11 @@ fn write_file(path: &Path, bytes: &[u8]) -> Result<(), String> {
     fs::write(path, bytes).map_err(|e| format!("cannot write {}: {e}", path.display()))
 }
 
-// Interim, until `fanuc_am100ib::fmu::RobotFmu` and `robot::urdf::to_urdf` land:
-// package the test model so that the pipeline can be exercised end to end.
-type Model = fanuc_am100ib::model_description::testing::Dummy;
+type Model = fanuc_am100ib::fmu::RobotFmu;
+
+// Interim until `robot::urdf::to_urdf` lands: a URDF with the robot's name only.
 fn model_urdf() -> String {
-    "<?xml version=\"1.0\"?>\n<robot name=\"placeholder\"/>\n".to_string()
+    "<?xml version=\"1.0\"?>\n<robot name=\"FanucAM100iB\"/>\n".to_string()
 }
 
 fn main() -> ExitCode {

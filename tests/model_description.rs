@@ -1,0 +1,20 @@
+//! The committed `modelDescription/modelDescription.xml` is the one the code renders.
+
+use fanuc_am100ib::fmu::RobotFmu;
+use fanuc_am100ib::model_description::{problems, render};
+
+#[test]
+fn committed_model_description_is_current() {
+    let path = concat!(env!("CARGO_MANIFEST_DIR"), "/modelDescription/modelDescription.xml");
+    let committed = std::fs::read_to_string(path)
+        .unwrap_or_else(|e| panic!("cannot read {path} ({e}): run build/fmu and commit it"));
+    assert!(
+        committed == render::<RobotFmu>(),
+        "modelDescription/modelDescription.xml is stale: the variable table changed; run build/fmu and commit the file"
+    );
+}
+
+#[test]
+fn robot_variable_table_follows_fmi2() {
+    assert_eq!(problems::<RobotFmu>(), Vec::<String>::new());
+}

@@ -1,1 +1,309 @@
-//! URDF export (to be written).
+//! Export of the robot as a URDF, generated from [`RobotParams`] so that Pinocchio,
+//! ROS or MuJoCo load the identical robot.
+//!
+//! - `base_link` is the WORLD frame (on the J1 axis at the J2 height; the base plate is
+//!   0.450 m below it). `link_1..link_6` are the link frames of [`super::joints`]:
+//!   parallel to WORLD in the zero pose, joint origins and signed axes as in the model.
+//! - Joint angles are **physical** (URDF has no coupled joints): `joint_3` is
+//!   `theta3 = J2 + J3`. Its limits are the widest range that the controller limits of
+//!   J2 and J3 allow (`J2min + J3min .. J2max + J3max`); the J3 limit itself applies to
+//!   `joint_3 - joint_2`.
+//! - Link 6 carries the flange; the payload is a separate link `payload` fixed to
+//!   `flange` (skipped at zero mass), the tool centre point is `tool0`.
+//! - `<dynamics>` gives the joint-side equivalent of the motor-side friction:
+//!   `damping = N^2 viscous`, `friction = N coulomb`. The transmissions carry the gear
+//!   ratio as `mechanicalReduction`; the rotor inertia `Jm`, which URDF cannot express,
+//!   is given as `<motorInertia>` of each actuator (MuJoCo's `armature` is `N^2 Jm`).
+//! - No torque limit is modelled: `effort` is 0 (the URDF schema requires the attribute).
+
+use serde::{Deserialize, Serialize};
+
+use super::joints::JOINT_AXES;
+use super::kinematics::{wpr_from_rotation, FLANGE_ROTATION};
+use super::params::{Inertial, RobotParams};
+use super::{Vec3, N_JOINTS};
+
+#[derive(Debug, Serialize, Deserialize, PartialEq)]
+#[serde(rename = "robot")]
+pub struct Urdf {
+    #[serde(rename = "@name")]
+    pub name: String,
+    #[serde(rename = "link", default)]
+    pub links: Vec<Link>,
+    #[serde(rename = "joint", default)]
+    pub joints: Vec<Joint>,
+    #[serde(rename = "transmission", default)]
+    pub transmissions: Vec<Transmission>,
+}
+
+#[derive(Debug, Serialize, Deserialize, PartialEq)]
+pub struct Link {
+    #[serde(rename = "@name")]
+    pub name: String,
+    #[serde(skip_serializing_if = "Option::is_none", default)]
+    pub inertial: Option<UrdfInertial>,
+}
+
+#[derive(Debug, Serialize, Deserialize, PartialEq)]
+pub struct UrdfInertial {
+    pub origin: Origin,
+    pub mass: Value,
+    pub inertia: UrdfInertia,
+}
+
+#[derive(Debug, Serialize, Deserialize, PartialEq)]
+pub struct Origin {
+    #[serde(rename = "@xyz")]
+    pub xyz: String,
+    #[serde(rename = "@rpy")]
+    pub rpy: String,
+}
+
+#[derive(Debug, Serialize, Deserialize, PartialEq)]
+pub struct Value {
+    #[serde(rename = "@value")]
+    pub value: f64,
+}
+
+#[derive(Debug, Serialize, Deserialize, PartialEq)]
+pub struct UrdfInertia {
+    #[serde(rename = "@ixx")]
+    pub ixx: f64,
+    #[serde(rename = "@ixy")]
+    pub ixy: f64,
+    #[serde(rename = "@ixz")]
+    pub ixz: f64,
+    #[serde(rename = "@iyy")]
+    pub iyy: f64,
+    #[serde(rename = "@iyz")]
+    pub iyz: f64,
+    #[serde(rename = "@izz")]
+    pub izz: f64,
+}
+
+#[derive(Debug, Serialize, Deserialize, PartialEq)]
+pub struct Joint {
+    #[serde(rename = "@name")]
+    pub name: String,
+    #[serde(rename = "@type")]
+    pub kind: String,
+    pub origin: Origin,
+    pub parent: LinkRef,
+    pub child: LinkRef,
+    #[serde(skip_serializing_if = "Option::is_none", default)]
+    pub axis: Option<XyzAxis>,
+    #[serde(skip_serializing_if = "Option::is_none", default)]
+    pub limit: Option<Limit>,
+    #[serde(skip_serializing_if = "Option::is_none", default)]
+    pub dynamics: Option<Dynamics>,
+}
+
+#[derive(Debug, Serialize, Deserialize, PartialEq)]
+pub struct LinkRef {
+    #[serde(rename = "@link")]
+    pub link: String,
+}
+
+#[derive(Debug, Serialize, Deserialize, PartialEq)]
+pub struct XyzAxis {
+    #[serde(rename = "@xyz")]
+    pub xyz: String,
+}
+
+#[derive(Debug, Serialize, Deserialize, PartialEq)]
+pub struct Limit {
+    #[serde(rename = "@lower")]
+    pub lower: f64,
+    #[serde(rename = "@upper")]
+    pub upper: f64,
+    #[serde(rename = "@effort")]
+    pub effort: f64,
+    #[serde(rename = "@velocity")]
+    pub velocity: f64,
+}
+
+#[derive(Debug, Serialize, Deserialize, PartialEq)]
+pub struct Dynamics {
+    #[serde(rename = "@damping")]
+    pub damping: f64,
+    #[serde(rename = "@friction")]
+    pub friction: f64,
+}
+
+#[derive(Debug, Serialize, Deserialize, PartialEq)]
+pub struct Transmission {
+    #[serde(rename = "@name")]
+    pub name: String,
+    #[serde(rename = "type")]
+    pub kind: String,
+    pub joint: TransmissionJoint,
+    pub actuator: Actuator,
+}
+
+#[derive(Debug, Serialize, Deserialize, PartialEq)]
+pub struct TransmissionJoint {
+    #[serde(rename = "@name")]
+    pub name: String,
+    #[serde(rename = "hardwareInterface")]
+    pub hardware_interface: String,
+}
+
+#[derive(Debug, Serialize, Deserialize, PartialEq)]
+pub struct Actuator {
+    #[serde(rename = "@name")]
+    pub name: String,
+    #[serde(rename = "mechanicalReduction")]
+    pub mechanical_reduction: f64,
+    #[serde(rename = "motorInertia")]
+    pub motor_inertia: f64,
+}
+
+fn xyz(v: &Vec3) -> String {
+    format!("{} {} {}", v.x, v.y, v.z)
+}
+
+fn origin(v: &Vec3, rpy: &Vec3) -> Origin {
+    Origin { xyz: xyz(v), rpy: xyz(rpy) }
+}
+
+fn inertial(i: &Inertial) -> UrdfInertial {
+    let t = &i.inertia;
+    UrdfInertial {
+        origin: origin(&i.com, &Vec3::zeros()),
+        mass: Value { value: i.mass },
+        inertia: UrdfInertia { ixx: t.xx, ixy: t.xy, ixz: t.xz, iyy: t.yy, iyz: t.yz, izz: t.zz },
+    }
+}
+
+fn fixed(name: &str, parent: &str, child: &str, at: Origin) -> Joint {
+    Joint {
+        name: name.into(),
+        kind: "fixed".into(),
+        origin: at,
+        parent: LinkRef { link: parent.into() },
+        child: LinkRef { link: child.into() },
+        axis: None,
+        limit: None,
+        dynamics: None,
+    }
+}
+
+/// The URDF description of `params` as a data structure.
+pub fn urdf_model(params: &RobotParams) -> Urdf {
+    let link_name = |i: usize| if i == 0 { "base_link".to_string() } else { format!("link_{i}") };
+    let mut links = vec![Link { name: link_name(0), inertial: None }];
+    let mut joints = Vec::new();
+    let mut transmissions = Vec::new();
+    for i in 0..N_JOINTS {
+        links.push(Link { name: link_name(i + 1), inertial: Some(inertial(&params.links[i])) });
+        let lim = &params.limits[i];
+        let (lower, upper) = if i == 2 {
+            (params.limits[1].lower + lim.lower, params.limits[1].upper + lim.upper)
+        } else {
+            (lim.lower, lim.upper)
+        };
+        let d = &params.drives[i];
+        joints.push(Joint {
+            name: format!("joint_{}", i + 1),
+            kind: "revolute".into(),
+            origin: origin(&params.joint_origins[i], &Vec3::zeros()),
+            parent: LinkRef { link: link_name(i) },
+            child: LinkRef { link: link_name(i + 1) },
+            axis: Some(XyzAxis { xyz: xyz(&JOINT_AXES[i].unit_vector()) }),
+            limit: Some(Limit { lower, upper, effort: 0.0, velocity: lim.max_speed }),
+            dynamics: Some(Dynamics { damping: d.ratio * d.ratio * d.viscous, friction: d.ratio * d.coulomb }),
+        });
+        transmissions.push(Transmission {
+            name: format!("transmission_{}", i + 1),
+            kind: "transmission_interface/SimpleTransmission".into(),
+            joint: TransmissionJoint {
+                name: format!("joint_{}", i + 1),
+                hardware_interface: "hardware_interface/EffortJointInterface".into(),
+            },
+            actuator: Actuator { name: format!("motor_{}", i + 1), mechanical_reduction: d.ratio, motor_inertia: d.rotor_inertia },
+        });
+    }
+    // URDF rpy is R = Rz(yaw) Ry(pitch) Rx(roll) about fixed axes: the same as Fanuc W, P, R.
+    let flange_rpy = wpr_from_rotation(&FLANGE_ROTATION);
+    links.push(Link { name: "flange".into(), inertial: None });
+    joints.push(fixed("link_6-flange", "link_6", "flange", origin(&Vec3::zeros(), &flange_rpy)));
+    if params.payload.mass > 0.0 {
+        links.push(Link { name: "payload".into(), inertial: Some(inertial(&params.payload)) });
+        joints.push(fixed("flange-payload", "flange", "payload", origin(&Vec3::zeros(), &Vec3::zeros())));
+    }
+    links.push(Link { name: "tool0".into(), inertial: None });
+    joints.push(fixed("flange-tool0", "flange", "tool0", origin(&params.tool.offset, &params.tool.wpr)));
+    Urdf { name: "fanuc_am100ib".into(), links, joints, transmissions }
+}
+
+/// The URDF text of `params`.
+pub fn to_urdf(params: &RobotParams) -> String {
+    let body = quick_xml::se::to_string(&urdf_model(params)).expect("URDF structures always serialize");
+    format!("<?xml version=\"1.0\"?>\n{body}\n")
+}
+
+/// Parses a URDF written by [`to_urdf`] (or any URDF with the same elements).
+pub fn parse_urdf(text: &str) -> Result<Urdf, String> {
+    quick_xml::de::from_str(text).map_err(|e| format!("URDF does not parse: {e}"))
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::robot::joints::controller_to_physical;
+    use crate::robot::kinematics::{rotation_from_wpr, tcp_pose, Pose};
+    use crate::robot::params::Inertia;
+    use crate::robot::Vec6;
+
+    fn parse_vec(s: &str) -> Vec3 {
+        let v: Vec<f64> = s.split_whitespace().map(|x| x.parse().unwrap()).collect();
+        Vec3::new(v[0], v[1], v[2])
+    }
+
+    #[test]
+    fn urdf_parses_back_to_the_parameter_table() {
+        let mut p = RobotParams::default();
+        p.payload = Inertial { mass: 4.0, com: Vec3::new(0.0, 0.01, 0.1), inertia: Inertia::solid_box(4.0, [0.1, 0.1, 0.2]) };
+        p.tool.offset = Vec3::new(0.0, 0.0, 0.25);
+        p.tool.wpr = Vec3::new(0.1, -0.2, 0.3);
+        let back = parse_urdf(&to_urdf(&p)).unwrap();
+        assert_eq!(back, urdf_model(&p));
+        for i in 0..N_JOINTS {
+            let link = back.links.iter().find(|l| l.name == format!("link_{}", i + 1)).unwrap();
+            let inertial = link.inertial.as_ref().unwrap();
+            assert_eq!(inertial.mass.value, p.links[i].mass);
+            assert_eq!(parse_vec(&inertial.origin.xyz), p.links[i].com);
+            assert_eq!(inertial.inertia.iyz, p.links[i].inertia.yz);
+            let joint = &back.joints[i];
+            assert_eq!(parse_vec(&joint.origin.xyz), p.joint_origins[i]);
+            assert_eq!(parse_vec(&joint.axis.as_ref().unwrap().xyz), JOINT_AXES[i].unit_vector());
+            assert_eq!(joint.limit.as_ref().unwrap().velocity, p.limits[i].max_speed);
+            assert_eq!(back.transmissions[i].actuator.mechanical_reduction, p.drives[i].ratio);
+        }
+        let payload = back.links.iter().find(|l| l.name == "payload").unwrap();
+        assert_eq!(payload.inertial.as_ref().unwrap().mass.value, 4.0);
+    }
+
+    #[test]
+    fn urdf_chain_puts_tool0_where_the_model_puts_the_tcp() {
+        // Walk the URDF's joints as a URDF loader would and compare with tcp_pose.
+        let mut p = RobotParams::default();
+        p.tool.offset = Vec3::new(0.02, 0.0, 0.3);
+        p.tool.wpr = Vec3::new(0.0, 0.5, 0.2);
+        let urdf = urdf_model(&p);
+        let j = controller_to_physical(&Vec6::new(0.3, -0.4, 0.5, 1.0, -0.7, 0.9));
+        let mut pose = Pose::IDENTITY;
+        for (k, joint) in urdf.joints.iter().filter(|jt| jt.child.link != "payload").enumerate() {
+            let r0 = rotation_from_wpr(&parse_vec(&joint.origin.rpy));
+            pose = pose.compose(&r0, &parse_vec(&joint.origin.xyz));
+            if let Some(axis) = &joint.axis {
+                let a = parse_vec(&axis.xyz);
+                let rot = nalgebra::Rotation3::from_axis_angle(&nalgebra::Unit::new_normalize(a), j[k]);
+                pose = pose.compose(rot.matrix(), &Vec3::zeros());
+            }
+        }
+        let tcp = tcp_pose(&p, &j);
+        assert!((pose.position - tcp.position).norm() < 1e-12);
+        assert!((pose.rotation - tcp.rotation).norm() < 1e-12);
+    }
+}

@@ -1,3 +1,34 @@
 //! The generic FMI 2.0 co-simulation layer.
+//!
+//! - [`model`]: the interface a model implements ([`FmuModel`]).
+//! - [`api`]: one generic function per FMI function (`api::do_step::<M>` ...).
+//! - [`export_fmi2!`](crate::export_fmi2): defines the 34 exported `fmi2...` C symbols for a model.
+//! - [`instance`]: `Instance<M>`, the checked implementation behind `fmi2Component`.
+//! - [`state_machine`]: the co-simulation states and which call is allowed where.
+//! - [`logging`]: log categories ([`LOG_CATEGORIES`]) and the logger call.
+//! - [`fmu_state`]: FMU-state snapshots and their serialized format.
+//! - [`guid`]: the GUID ([`guid::guid`]), shared with the modelDescription generator.
+//! - [`resource`]: `fmuResourceLocation` URI decoding.
+//! - [`types`]: the FMI 2.0 C types.
+//!
+//! Capability flags the modelDescription must declare for this layer
+//! (`<CoSimulation>`): `canHandleVariableCommunicationStepSize="true"`,
+//! `canGetAndSetFMUstate="true"`, `canSerializeFMUstate="true"`,
+//! `canRunAsynchronuously="false"`, `canInterpolateInputs="false"`,
+//! `providesDirectionalDerivative="false"`, `needsExecutionTool="false"`,
+//! `canBeInstantiatedOnlyOncePerProcess="false"`,
+//! `canNotUseMemoryManagementFunctions="true"`, `maxOutputDerivativeOrder="0"`.
+pub mod api;
+mod export;
+pub mod fmu_state;
+pub mod guid;
+pub mod instance;
+pub mod logging;
 pub mod model;
+pub mod resource;
+pub mod state_machine;
+pub mod types;
+
+pub use guid::guid;
+pub use logging::LOG_CATEGORIES;
 pub use model::{FmuModel, ModelError, StepOutcome};

@@ -1,0 +1,645 @@
+//! The generic implementation of every FMI 2.0 co-simulation function.
+//!
+//! Each function here has the C signature of its FMI namesake and is generic
+//! over the model; [`crate::export_fmi2!`] defines the exported `fmi2...`
+//! symbols that forward to them. Every entry point:
+//! - returns `fmi2Error` for a NULL `fmi2Component` (nothing to log to),
+//! - catches panics (`fmi2Fatal` with a log line; nothing unwinds into C),
+//! - logs the call under `logCalls` when that category is on (the message is
+//!   only formatted then),
+//! - checks the state machine ([`Call::allowed_in`]) and then its arguments.
+//!
+//! Safety: the pointer arguments must be as the FMI 2.0 standard describes
+//! them (NULL is detected and refused where the standard allows a check;
+//! arrays must have the given length; `c` must come from [`instantiate`] of
+//! the same `M` and not be freed). The per-function `# Safety` sections are
+//! therefore omitted.
+#![allow(clippy::missing_safety_doc, clippy::too_many_arguments)]
+
+use std::ffi::CStr;
+use std::panic::{catch_unwind, AssertUnwindSafe};
+use std::ptr::null_mut;
+
+use super::fmu_state::Snapshot;
+use super::guid::guid;
+use super::instance::{BooleanScalar, Instance, IntegerScalar, RealScalar, Scalar};
+use super::logging::{Category, Logger};
+use super::model::FmuModel;
+use super::resource::path_from_file_uri;
+use super::state_machine::{Call, State};
+use super::types::*;
+
+use fmi2Status::{fmi2Error, fmi2Fatal, fmi2OK};
+
+fn panic_message(payload: &(dyn std::any::Any + Send)) -> &str {
+    payload
+        .downcast_ref::<&str>()
+        .copied()
+        .or_else(|| payload.downcast_ref::<String>().map(String::as_str))
+        .unwrap_or("(no message)")
+}
+
+/// The common frame of every function taking an instance.
+unsafe fn enter<M: FmuModel>(
+    c: fmi2Component,
+    call: Call,
+    args: impl FnOnce() -> String,
+    body: impl FnOnce(&mut Instance<M>) -> fmi2Status,
+) -> fmi2Status {
+    let ptr = c as *mut Instance<M>;
+    if ptr.is_null() {
+        return fmi2Error;
+    }
+    let result = catch_unwind(AssertUnwindSafe(|| {
+        // SAFETY: `c` came from `instantiate::<M>` (caller's contract).
+        let inst = unsafe { &mut *ptr };
+        if inst.logger.enabled(Category::Calls) {
+            inst.log(fmi2OK, Category::Calls, &format!("{}({})", call.name(), args()));
+        }
+        if !call.allowed_in(inst.state()) {
+            return inst.refuse_state(call);
+        }
+        body(inst)
+    }));
+    result.unwrap_or_else(|payload| {
+        let msg = format!("internal error (panic): {}", panic_message(&*payload));
+        // SAFETY: as above; the body's borrow ended with the unwind.
+        catch_unwind(AssertUnwindSafe(|| unsafe { (*ptr).fatal(call, &msg) })).unwrap_or(fmi2Fatal)
+    })
+}
+
+/// `(vr, n)` as a slice; NULL is only allowed for `n == 0`.
+unsafe fn slice<'a, T>(p: *const T, n: usize) -> Option<&'a [T]> {
+    if n == 0 {
+        Some(&[])
+    } else if p.is_null() {
+        None
+    } else {
+        Some(std::slice::from_raw_parts(p, n))
+    }
+}
+
+unsafe fn slice_mut<'a, T>(p: *mut T, n: usize) -> Option<&'a mut [T]> {
+    if n == 0 {
+        Some(&mut [])
+    } else if p.is_null() {
+        None
+    } else {
+        Some(std::slice::from_raw_parts_mut(p, n))
+    }
+}
+
+unsafe fn vr_list(vr: *const fmi2ValueReference, nvr: usize) -> String {
+    match slice(vr, nvr) {
+        Some(s) if s.len() <= 16 => format!("{s:?}"),
+        Some(s) => format!("{:?}... ({} vrs)", &s[..16], s.len()),
+        None => "NULL".into(),
+    }
+}
+
+// ---------------------------------------------------------------------------
+// Platform and version
+
+pub fn get_types_platform() -> *const std::ffi::c_char {
+    TYPES_PLATFORM.as_ptr()
+}
+
+pub fn get_version() -> *const std::ffi::c_char {
+    FMI_VERSION.as_ptr()
+}
+
+// ---------------------------------------------------------------------------
+// Instantiation and life cycle
+
+pub unsafe fn instantiate<M: FmuModel>(
+    instance_name: fmi2String,
+    fmu_type: fmi2Type,
+    fmu_guid: fmi2String,
+    fmu_resource_location: fmi2String,
+    functions: *const fmi2CallbackFunctions,
+    _visible: fmi2Boolean,
+    logging_on: fmi2Boolean,
+) -> fmi2Component {
+    catch_unwind(AssertUnwindSafe(|| unsafe {
+        instantiate_checked::<M>(instance_name, fmu_type, fmu_guid, fmu_resource_location, functions, logging_on)
+    }))
+    .unwrap_or(null_mut())
+}
+
+unsafe fn instantiate_checked<M: FmuModel>(
+    instance_name: fmi2String,
+    fmu_type: fmi2Type,
+    fmu_guid: fmi2String,
+    fmu_resource_location: fmi2String,
+    functions: *const fmi2CallbackFunctions,
+    logging_on: fmi2Boolean,
+) -> fmi2Component {
+    // Without callbacks there is nobody to tell why; the standard requires them.
+    let Some(functions) = functions.as_ref() else { return null_mut() };
+    if functions.logger.is_none() {
+        return null_mut();
+    }
+    let name = if instance_name.is_null() { c"" } else { CStr::from_ptr(instance_name) };
+    let logger = Logger::new(functions.logger, functions.componentEnvironment, name.into(), logging_on != 0);
+    let refuse = |msg: String| {
+        logger.log(fmi2Error, Category::StatusError, &format!("fmi2Instantiate: {msg}"));
+        null_mut()
+    };
+    if instance_name.is_null() {
+        return refuse("instanceName is NULL".into());
+    }
+    if fmu_type != fmi2CoSimulation {
+        return refuse(if fmu_type == fmi2ModelExchange {
+            "fmuType fmi2ModelExchange is not supported: this FMU implements co-simulation only".into()
+        } else {
+            format!("unknown fmuType {fmu_type}")
+        });
+    }
+    if fmu_guid.is_null() {
+        return refuse("fmuGUID is NULL".into());
+    }
+    let ours = guid::<M>();
+    let theirs = CStr::from_ptr(fmu_guid).to_string_lossy();
+    if theirs != ours.as_str() {
+        return refuse(format!(
+            "GUID {theirs} does not match this FMU's GUID {ours} (modelDescription.xml and binary are from different builds)"
+        ));
+    }
+    let resource_dir = if fmu_resource_location.is_null() {
+        logger.log(fmi2Status::fmi2Warning, Category::StatusWarning, "fmi2Instantiate: fmuResourceLocation is NULL");
+        None
+    } else {
+        let uri = CStr::from_ptr(fmu_resource_location).to_string_lossy();
+        match path_from_file_uri(&uri) {
+            Ok(p) => Some(p),
+            Err(e) => {
+                logger.log(fmi2Status::fmi2Warning, Category::StatusWarning, &format!("fmi2Instantiate: {e}"));
+                None
+            }
+        }
+    };
+    let instance = Box::new(Instance::<M>::new(M::new(), logger, resource_dir, ours));
+    Box::into_raw(instance) as fmi2Component
+}
+
+pub unsafe fn free_instance<M: FmuModel>(c: fmi2Component) {
+    if c.is_null() {
+        return;
+    }
+    let ptr = c as *mut Instance<M>;
+    let _ = catch_unwind(AssertUnwindSafe(|| unsafe {
+        let inst = &*ptr;
+        if inst.logger.enabled(Category::Calls) {
+            inst.log(fmi2OK, Category::Calls, "fmi2FreeInstance()");
+        }
+        drop(Box::from_raw(ptr));
+    }));
+}
+
+pub unsafe fn set_debug_logging<M: FmuModel>(
+    c: fmi2Component,
+    logging_on: fmi2Boolean,
+    n_categories: usize,
+    categories: *const fmi2String,
+) -> fmi2Status {
+    let call = Call::SetDebugLogging;
+    enter::<M>(c, call, || format!("loggingOn={logging_on}, nCategories={n_categories}"), |inst| unsafe {
+        let Some(cats) = slice(categories, n_categories) else {
+            return inst.fail(call, format_args!("categories is NULL (nCategories = {n_categories})"));
+        };
+        if let Some(i) = cats.iter().position(|p| p.is_null()) {
+            return inst.fail(call, format_args!("categories[{i}] is NULL"));
+        }
+        let names: Vec<&CStr> = cats.iter().map(|&p| CStr::from_ptr(p)).collect();
+        match inst.logger.set_debug_logging(logging_on != 0, &names) {
+            Ok(()) => fmi2OK,
+            Err(e) => inst.fail(call, e),
+        }
+    })
+}
+
+pub unsafe fn setup_experiment<M: FmuModel>(
+    c: fmi2Component,
+    tolerance_defined: fmi2Boolean,
+    tolerance: fmi2Real,
+    start_time: fmi2Real,
+    stop_time_defined: fmi2Boolean,
+    stop_time: fmi2Real,
+) -> fmi2Status {
+    let args = || {
+        format!("toleranceDefined={tolerance_defined}, tolerance={tolerance}, startTime={start_time}, stopTimeDefined={stop_time_defined}, stopTime={stop_time}")
+    };
+    enter::<M>(c, Call::SetupExperiment, args, |inst| {
+        inst.setup_experiment(start_time, (stop_time_defined != 0).then_some(stop_time))
+    })
+}
+
+pub unsafe fn enter_initialization_mode<M: FmuModel>(c: fmi2Component) -> fmi2Status {
+    enter::<M>(c, Call::EnterInitializationMode, String::new, Instance::enter_initialization_mode)
+}
+
+pub unsafe fn exit_initialization_mode<M: FmuModel>(c: fmi2Component) -> fmi2Status {
+    enter::<M>(c, Call::ExitInitializationMode, String::new, Instance::exit_initialization_mode)
+}
+
+pub unsafe fn terminate<M: FmuModel>(c: fmi2Component) -> fmi2Status {
+    enter::<M>(c, Call::Terminate, String::new, Instance::terminate)
+}
+
+pub unsafe fn reset<M: FmuModel>(c: fmi2Component) -> fmi2Status {
+    enter::<M>(c, Call::Reset, String::new, Instance::reset)
+}
+
+// ---------------------------------------------------------------------------
+// Getting and setting variables
+
+unsafe fn get_scalars<M: FmuModel, S: Scalar>(
+    c: fmi2Component,
+    call: Call,
+    vr: *const fmi2ValueReference,
+    nvr: usize,
+    value: *mut S::C,
+) -> fmi2Status {
+    enter::<M>(c, call, || format!("vr={}, nvr={nvr}", vr_list(vr, nvr)), |inst| unsafe {
+        let Some(vrs) = slice(vr, nvr) else { return inst.fail(call, format_args!("vr is NULL (nvr = {nvr})")) };
+        let Some(out) = slice_mut(value, nvr) else {
+            return inst.fail(call, format_args!("value is NULL (nvr = {nvr})"));
+        };
+        inst.get_values::<S>(call, vrs, out)
+    })
+}
+
+unsafe fn set_scalars<M: FmuModel, S: Scalar>(
+    c: fmi2Component,
+    call: Call,
+    vr: *const fmi2ValueReference,
+    nvr: usize,
+    value: *const S::C,
+) -> fmi2Status {
+    enter::<M>(c, call, || format!("vr={}, nvr={nvr}", vr_list(vr, nvr)), |inst| unsafe {
+        let Some(vrs) = slice(vr, nvr) else { return inst.fail(call, format_args!("vr is NULL (nvr = {nvr})")) };
+        let Some(values) = slice(value, nvr) else {
+            return inst.fail(call, format_args!("value is NULL (nvr = {nvr})"));
+        };
+        inst.set_values::<S>(call, vrs, values)
+    })
+}
+
+pub unsafe fn get_real<M: FmuModel>(
+    c: fmi2Component,
+    vr: *const fmi2ValueReference,
+    nvr: usize,
+    value: *mut fmi2Real,
+) -> fmi2Status {
+    get_scalars::<M, RealScalar>(c, Call::GetReal, vr, nvr, value)
+}
+
+pub unsafe fn get_integer<M: FmuModel>(
+    c: fmi2Component,
+    vr: *const fmi2ValueReference,
+    nvr: usize,
+    value: *mut fmi2Integer,
+) -> fmi2Status {
+    get_scalars::<M, IntegerScalar>(c, Call::GetInteger, vr, nvr, value)
+}
+
+pub unsafe fn get_boolean<M: FmuModel>(
+    c: fmi2Component,
+    vr: *const fmi2ValueReference,
+    nvr: usize,
+    value: *mut fmi2Boolean,
+) -> fmi2Status {
+    get_scalars::<M, BooleanScalar>(c, Call::GetBoolean, vr, nvr, value)
+}
+
+pub unsafe fn set_real<M: FmuModel>(
+    c: fmi2Component,
+    vr: *const fmi2ValueReference,
+    nvr: usize,
+    value: *const fmi2Real,
+) -> fmi2Status {
+    set_scalars::<M, RealScalar>(c, Call::SetReal, vr, nvr, value)
+}
+
+pub unsafe fn set_integer<M: FmuModel>(
+    c: fmi2Component,
+    vr: *const fmi2ValueReference,
+    nvr: usize,
+    value: *const fmi2Integer,
+) -> fmi2Status {
+    set_scalars::<M, IntegerScalar>(c, Call::SetInteger, vr, nvr, value)
+}
+
+pub unsafe fn set_boolean<M: FmuModel>(
+    c: fmi2Component,
+    vr: *const fmi2ValueReference,
+    nvr: usize,
+    value: *const fmi2Boolean,
+) -> fmi2Status {
+    set_scalars::<M, BooleanScalar>(c, Call::SetBoolean, vr, nvr, value)
+}
+
+/// There are no String variables: any value reference is unknown.
+unsafe fn no_strings<M: FmuModel>(
+    c: fmi2Component,
+    call: Call,
+    vr: *const fmi2ValueReference,
+    nvr: usize,
+    value_is_null: bool,
+) -> fmi2Status {
+    enter::<M>(c, call, || format!("vr={}, nvr={nvr}", vr_list(vr, nvr)), |inst| unsafe {
+        let Some(vrs) = slice(vr, nvr) else { return inst.fail(call, format_args!("vr is NULL (nvr = {nvr})")) };
+        match vrs.first() {
+            None => fmi2OK,
+            Some(_) if value_is_null => inst.fail(call, format_args!("value is NULL (nvr = {nvr})")),
+            Some(first) => inst.fail(call, format_args!("unknown value reference {first} (this FMU has no String variables)")),
+        }
+    })
+}
+
+pub unsafe fn get_string<M: FmuModel>(
+    c: fmi2Component,
+    vr: *const fmi2ValueReference,
+    nvr: usize,
+    value: *mut fmi2String,
+) -> fmi2Status {
+    no_strings::<M>(c, Call::GetString, vr, nvr, value.is_null())
+}
+
+pub unsafe fn set_string<M: FmuModel>(
+    c: fmi2Component,
+    vr: *const fmi2ValueReference,
+    nvr: usize,
+    value: *const fmi2String,
+) -> fmi2Status {
+    no_strings::<M>(c, Call::SetString, vr, nvr, value.is_null())
+}
+
+// ---------------------------------------------------------------------------
+// FMU state
+
+pub unsafe fn get_fmu_state<M: FmuModel>(c: fmi2Component, fmu_state: *mut fmi2FMUstate) -> fmi2Status {
+    let call = Call::GetFMUstate;
+    enter::<M>(c, call, || format!("FMUstate={fmu_state:?}"), |inst| unsafe {
+        if fmu_state.is_null() {
+            return inst.fail(call, "FMUstate is NULL");
+        }
+        if (*fmu_state).is_null() {
+            let snapshot = Snapshot::new(inst.state_tag, inst.model.clone(), inst.layer);
+            *fmu_state = Box::into_raw(Box::new(snapshot)) as fmi2FMUstate;
+            return fmi2OK;
+        }
+        match Snapshot::<M>::from_ptr(*fmu_state, inst.state_tag) {
+            Ok(snapshot) => {
+                snapshot.model.clone_from(&inst.model);
+                snapshot.layer = inst.layer;
+                fmi2OK
+            }
+            Err(e) => inst.fail(call, format_args!("*FMUstate: {e}")),
+        }
+    })
+}
+
+pub unsafe fn set_fmu_state<M: FmuModel>(c: fmi2Component, fmu_state: fmi2FMUstate) -> fmi2Status {
+    let call = Call::SetFMUstate;
+    enter::<M>(c, call, || format!("FMUstate={fmu_state:?}"), |inst| unsafe {
+        match Snapshot::<M>::from_ptr(fmu_state, inst.state_tag) {
+            Ok(snapshot) => {
+                inst.model.clone_from(&snapshot.model);
+                inst.layer = snapshot.layer;
+                fmi2OK
+            }
+            Err(e) => inst.fail(call, e),
+        }
+    })
+}
+
+pub unsafe fn free_fmu_state<M: FmuModel>(c: fmi2Component, fmu_state: *mut fmi2FMUstate) -> fmi2Status {
+    let call = Call::FreeFMUstate;
+    enter::<M>(c, call, || format!("FMUstate={fmu_state:?}"), |inst| unsafe {
+        if fmu_state.is_null() {
+            return inst.fail(call, "FMUstate is NULL");
+        }
+        if (*fmu_state).is_null() {
+            return fmi2OK;
+        }
+        match Snapshot::<M>::from_ptr(*fmu_state, inst.state_tag) {
+            Ok(snapshot) => {
+                snapshot.invalidate();
+                drop(Box::from_raw(snapshot as *mut Snapshot<M>));
+                *fmu_state = null_mut();
+                fmi2OK
+            }
+            Err(e) => inst.fail(call, format_args!("*FMUstate: {e}")),
+        }
+    })
+}
+
+pub unsafe fn serialized_fmu_state_size<M: FmuModel>(
+    c: fmi2Component,
+    fmu_state: fmi2FMUstate,
+    size: *mut usize,
+) -> fmi2Status {
+    let call = Call::SerializedFMUstateSize;
+    enter::<M>(c, call, || format!("FMUstate={fmu_state:?}"), |inst| unsafe {
+        if size.is_null() {
+            return inst.fail(call, "size is NULL");
+        }
+        match Snapshot::<M>::from_ptr(fmu_state, inst.state_tag) {
+            Ok(snapshot) => {
+                *size = snapshot.serialize(&inst.guid).len();
+                fmi2OK
+            }
+            Err(e) => inst.fail(call, e),
+        }
+    })
+}
+
+pub unsafe fn serialize_fmu_state<M: FmuModel>(
+    c: fmi2Component,
+    fmu_state: fmi2FMUstate,
+    serialized_state: *mut fmi2Byte,
+    size: usize,
+) -> fmi2Status {
+    let call = Call::SerializeFMUstate;
+    enter::<M>(c, call, || format!("FMUstate={fmu_state:?}, size={size}"), |inst| unsafe {
+        let snapshot = match Snapshot::<M>::from_ptr(fmu_state, inst.state_tag) {
+            Ok(s) => s,
+            Err(e) => return inst.fail(call, e),
+        };
+        let bytes = snapshot.serialize(&inst.guid);
+        if size != bytes.len() {
+            return inst.fail(
+                call,
+                format_args!("size {size} is not the size fmi2SerializedFMUstateSize returns ({})", bytes.len()),
+            );
+        }
+        let Some(out) = slice_mut(serialized_state as *mut u8, size) else {
+            return inst.fail(call, "serializedState is NULL");
+        };
+        out.copy_from_slice(&bytes);
+        fmi2OK
+    })
+}
+
+pub unsafe fn de_serialize_fmu_state<M: FmuModel>(
+    c: fmi2Component,
+    serialized_state: *const fmi2Byte,
+    size: usize,
+    fmu_state: *mut fmi2FMUstate,
+) -> fmi2Status {
+    let call = Call::DeSerializeFMUstate;
+    enter::<M>(c, call, || format!("size={size}, FMUstate={fmu_state:?}"), |inst| unsafe {
+        if fmu_state.is_null() {
+            return inst.fail(call, "FMUstate is NULL");
+        }
+        let Some(bytes) = slice(serialized_state as *const u8, size) else {
+            return inst.fail(call, "serializedState is NULL");
+        };
+        let snapshot = match Snapshot::<M>::deserialize(bytes, inst.state_tag, &inst.guid) {
+            Ok(s) => s,
+            Err(e) => return inst.fail(call, e),
+        };
+        if (*fmu_state).is_null() {
+            *fmu_state = Box::into_raw(Box::new(snapshot)) as fmi2FMUstate;
+            return fmi2OK;
+        }
+        match Snapshot::<M>::from_ptr(*fmu_state, inst.state_tag) {
+            Ok(existing) => {
+                *existing = snapshot;
+                fmi2OK
+            }
+            Err(e) => inst.fail(call, format_args!("*FMUstate: {e}")),
+        }
+    })
+}
+
+// ---------------------------------------------------------------------------
+// Unsupported optional features
+
+unsafe fn unsupported<M: FmuModel>(c: fmi2Component, call: Call, why: &'static str) -> fmi2Status {
+    enter::<M>(c, call, String::new, |inst| inst.fail(call, format_args!("not supported ({why})")))
+}
+
+pub unsafe fn get_directional_derivative<M: FmuModel>(
+    c: fmi2Component,
+    _v_unknown_ref: *const fmi2ValueReference,
+    _n_unknown: usize,
+    _v_known_ref: *const fmi2ValueReference,
+    _n_known: usize,
+    _dv_known: *const fmi2Real,
+    _dv_unknown: *mut fmi2Real,
+) -> fmi2Status {
+    unsupported::<M>(c, Call::GetDirectionalDerivative, "providesDirectionalDerivative=false")
+}
+
+pub unsafe fn set_real_input_derivatives<M: FmuModel>(
+    c: fmi2Component,
+    _vr: *const fmi2ValueReference,
+    _nvr: usize,
+    _order: *const fmi2Integer,
+    _value: *const fmi2Real,
+) -> fmi2Status {
+    unsupported::<M>(c, Call::SetRealInputDerivatives, "canInterpolateInputs=false")
+}
+
+pub unsafe fn get_real_output_derivatives<M: FmuModel>(
+    c: fmi2Component,
+    _vr: *const fmi2ValueReference,
+    _nvr: usize,
+    _order: *const fmi2Integer,
+    _value: *mut fmi2Real,
+) -> fmi2Status {
+    unsupported::<M>(c, Call::GetRealOutputDerivatives, "MaxOutputDerivativeOrder=0")
+}
+
+// ---------------------------------------------------------------------------
+// Stepping and status
+
+pub unsafe fn do_step<M: FmuModel>(
+    c: fmi2Component,
+    current_communication_point: fmi2Real,
+    communication_step_size: fmi2Real,
+    no_set_fmu_state_prior_to_current_point: fmi2Boolean,
+) -> fmi2Status {
+    let args = || {
+        format!("currentCommunicationPoint={current_communication_point}, communicationStepSize={communication_step_size}, noSetFMUStatePriorToCurrentPoint={no_set_fmu_state_prior_to_current_point}")
+    };
+    enter::<M>(c, Call::DoStep, args, |inst| inst.do_step(current_communication_point, communication_step_size))
+}
+
+pub unsafe fn cancel_step<M: FmuModel>(c: fmi2Component) -> fmi2Status {
+    // Never allowed (see `Call::CancelStep`); `enter` logs why.
+    enter::<M>(c, Call::CancelStep, String::new, |_| fmi2Error)
+}
+
+/// Common frame of the `fmi2Get*Status` functions: NULL `value` check, then `answer`.
+unsafe fn status<M: FmuModel, T>(
+    c: fmi2Component,
+    call: Call,
+    kind: fmi2StatusKind,
+    value: *mut T,
+    answer: impl FnOnce(&Instance<M>) -> Option<T>,
+) -> fmi2Status {
+    enter::<M>(c, call, || format!("s={kind}"), |inst| unsafe {
+        if value.is_null() {
+            return inst.fail(call, "value is NULL");
+        }
+        match answer(inst) {
+            Some(v) => {
+                *value = v;
+                fmi2OK
+            }
+            None => inst.status_unavailable(call, kind),
+        }
+    })
+}
+
+pub unsafe fn get_status<M: FmuModel>(c: fmi2Component, s: fmi2StatusKind, value: *mut fmi2Status) -> fmi2Status {
+    status::<M, _>(c, Call::GetStatus, s, value, |_| None)
+}
+
+pub unsafe fn get_real_status<M: FmuModel>(c: fmi2Component, s: fmi2StatusKind, value: *mut fmi2Real) -> fmi2Status {
+    status::<M, _>(c, Call::GetRealStatus, s, value, |inst| {
+        (s == fmi2LastSuccessfulTime).then_some(inst.layer.last_successful_time)
+    })
+}
+
+pub unsafe fn get_integer_status<M: FmuModel>(
+    c: fmi2Component,
+    s: fmi2StatusKind,
+    value: *mut fmi2Integer,
+) -> fmi2Status {
+    status::<M, _>(c, Call::GetIntegerStatus, s, value, |_| None)
+}
+
+pub unsafe fn get_boolean_status<M: FmuModel>(
+    c: fmi2Component,
+    s: fmi2StatusKind,
+    value: *mut fmi2Boolean,
+) -> fmi2Status {
+    // The FMU never asks the master to end the simulation.
+    status::<M, _>(c, Call::GetBooleanStatus, s, value, |_| (s == fmi2Terminated).then_some(fmi2False))
+}
+
+pub unsafe fn get_string_status<M: FmuModel>(c: fmi2Component, s: fmi2StatusKind, value: *mut fmi2String) -> fmi2Status {
+    status::<M, _>(c, Call::GetStringStatus, s, value, |_| None)
+}
+
+// ---------------------------------------------------------------------------
+// Diagnostics (not part of FMI; for tests and tools)
+
+/// The state-machine state of an instance, `None` for NULL.
+pub unsafe fn state_of<M: FmuModel>(c: fmi2Component) -> Option<State> {
+    (c as *const Instance<M>).as_ref().map(Instance::state)
+}
+
+/// The decoded resource directory of an instance.
+pub unsafe fn resource_dir_of<'a, M: FmuModel>(c: fmi2Component) -> Option<&'a std::path::Path> {
+    (c as *const Instance<M>).as_ref().and_then(Instance::resource_dir)
+}
+
+/// Access to the wrapped model (read only).
+pub unsafe fn model_of<'a, M: FmuModel>(c: fmi2Component) -> Option<&'a M> {
+    (c as *const Instance<M>).as_ref().map(Instance::model)
+}

@@ -1,0 +1,189 @@
+//! FMU states (`fmi2GetFMUstate` ... `fmi2DeSerializeFMUstate`).
+//!
+//! A [`Snapshot`] is a clone of the model plus the FMI-layer fields
+//! ([`LayerState`]: state-machine state, start/stop time, last successful
+//! time), boxed behind `fmi2FMUstate`. Its first field is a tag derived from
+//! the GUID, so a state of another FMU (or garbage) is refused rather than
+//! misread.
+//!
+//! Serialized layout (little-endian, pointer-free, readable by another process):
+//!
+//! | bytes | content |
+//! |---|---|
+//! | 8 | magic `b"RSFMI2ST"` |
+//! | 4 | [`LAYER_FORMAT_VERSION`] |
+//! | 4+n | crate version (u32 length + UTF-8) |
+//! | 4+n | GUID (u32 length + UTF-8) |
+//! | 4 | `M::STATE_FORMAT_VERSION` |
+//! | 8 | payload length |
+//! | 1+8+1+8+1+8 | layer: state code, start time, stop-time flag, stop time, experiment-set flag, last successful time |
+//! | rest | `M::serialize_state` |
+
+use super::guid::fnv1a_128;
+use super::instance::LayerState;
+use super::model::FmuModel;
+use super::state_machine::State;
+
+/// Bumped whenever the layout above changes.
+pub const LAYER_FORMAT_VERSION: u32 = 1;
+const MAGIC: &[u8; 8] = b"RSFMI2ST";
+const LAYER_BYTES: usize = 1 + 8 + 1 + 8 + 1 + 8;
+
+/// What `fmi2FMUstate` points to.
+#[repr(C)]
+#[derive(Clone)]
+pub struct Snapshot<M: FmuModel> {
+    /// Must stay the first field (checked through a pointer of unknown type).
+    tag: u128,
+    pub model: M,
+    pub layer: LayerState,
+}
+
+/// The tag of the snapshots of the FMU with this GUID.
+pub fn snapshot_tag(guid: &str) -> u128 {
+    fnv1a_128(guid.as_bytes()) ^ 0x5354_4154_4500_0000_0000_0000_0000_0000
+}
+
+impl<M: FmuModel> Snapshot<M> {
+    pub fn new(tag: u128, model: M, layer: LayerState) -> Self {
+        Snapshot { tag, model, layer }
+    }
+
+    /// Borrow the snapshot behind `ptr` if it carries `tag`.
+    ///
+    /// # Safety
+    /// `ptr` must be NULL or point to a live allocation of at least 16 bytes
+    /// (any snapshot of an FMU of this layer qualifies).
+    pub unsafe fn from_ptr<'a>(ptr: *mut std::ffi::c_void, tag: u128) -> Result<&'a mut Self, &'static str> {
+        if ptr.is_null() {
+            return Err("FMU state is NULL");
+        }
+        let found = std::ptr::read_unaligned(ptr as *const u128);
+        if found != tag {
+            return Err("FMU state was not created by this FMU (or was already freed)");
+        }
+        Ok(&mut *(ptr as *mut Self))
+    }
+
+    /// Forget the tag before freeing, so that a dangling pointer passed again
+    /// is likelier to be refused than misread.
+    pub fn invalidate(&mut self) {
+        self.tag = 0;
+    }
+
+    /// The serialized form (see the module docs).
+    pub fn serialize(&self, guid: &str) -> Vec<u8> {
+        let mut model = Vec::new();
+        self.model.serialize_state(&mut model);
+        let mut out = Vec::with_capacity(64 + guid.len() + LAYER_BYTES + model.len());
+        out.extend_from_slice(MAGIC);
+        out.extend_from_slice(&LAYER_FORMAT_VERSION.to_le_bytes());
+        put_str(&mut out, env!("CARGO_PKG_VERSION"));
+        put_str(&mut out, guid);
+        out.extend_from_slice(&M::STATE_FORMAT_VERSION.to_le_bytes());
+        out.extend_from_slice(&((LAYER_BYTES + model.len()) as u64).to_le_bytes());
+        let l = &self.layer;
+        out.push(l.state.code());
+        out.extend_from_slice(&l.start_time.to_le_bytes());
+        out.push(l.stop_time.is_some() as u8);
+        out.extend_from_slice(&l.stop_time.unwrap_or(0.0).to_le_bytes());
+        out.push(l.experiment_set as u8);
+        out.extend_from_slice(&l.last_successful_time.to_le_bytes());
+        out.extend_from_slice(&model);
+        out
+    }
+
+    /// Parse [`Snapshot::serialize`] output, refusing anything that is not a
+    /// complete state of exactly this FMU (the message says why).
+    pub fn deserialize(bytes: &[u8], tag: u128, guid: &str) -> Result<Self, String> {
+        let mut r = Reader { bytes, pos: 0 };
+        if r.take(8)? != MAGIC {
+            return Err("not a serialized FMU state of this FMU (bad magic bytes)".into());
+        }
+        let layer_version = r.u32()?;
+        if layer_version != LAYER_FORMAT_VERSION {
+            return Err(format!(
+                "state has FMI-layer format version {layer_version}, this FMU reads version {LAYER_FORMAT_VERSION}"
+            ));
+        }
+        let version = r.str()?;
+        let their_guid = r.str()?;
+        let ours = env!("CARGO_PKG_VERSION");
+        if version != ours || their_guid != guid {
+            return Err(format!(
+                "state is from FMU version {version} (GUID {their_guid}), this is {ours} (GUID {guid})"
+            ));
+        }
+        let model_version = r.u32()?;
+        if model_version != M::STATE_FORMAT_VERSION {
+            return Err(format!(
+                "state has model state format version {model_version}, this FMU reads version {}",
+                M::STATE_FORMAT_VERSION
+            ));
+        }
+        let payload_len = r.u64()?;
+        let total = (r.pos as u64).saturating_add(payload_len);
+        if (bytes.len() as u64) < total {
+            return Err(format!("truncated: {} bytes of {total}", bytes.len()));
+        }
+        if bytes.len() as u64 > total {
+            return Err(format!("{} bytes given, but the state has {total}", bytes.len()));
+        }
+        if payload_len < LAYER_BYTES as u64 {
+            return Err(format!("payload of {payload_len} bytes is shorter than the FMI-layer fields"));
+        }
+        let code = r.take(1)?[0];
+        let state = match State::from_code(code) {
+            Some(State::Fatal) | None => return Err(format!("invalid FMI state code {code}")),
+            Some(s) => s,
+        };
+        let start_time = r.f64()?;
+        let stop_defined = r.take(1)?[0] != 0;
+        let stop_time = r.f64()?;
+        let experiment_set = r.take(1)?[0] != 0;
+        let last_successful_time = r.f64()?;
+        let model = M::deserialize_state(&bytes[r.pos..]).map_err(|e| e.0)?;
+        let layer = LayerState {
+            state,
+            start_time,
+            stop_time: stop_defined.then_some(stop_time),
+            experiment_set,
+            last_successful_time,
+        };
+        Ok(Snapshot::new(tag, model, layer))
+    }
+}
+
+fn put_str(out: &mut Vec<u8>, s: &str) {
+    out.extend_from_slice(&(s.len() as u32).to_le_bytes());
+    out.extend_from_slice(s.as_bytes());
+}
+
+struct Reader<'a> {
+    bytes: &'a [u8],
+    pos: usize,
+}
+
+impl<'a> Reader<'a> {
+    fn take(&mut self, n: usize) -> Result<&'a [u8], String> {
+        let end = self.pos.checked_add(n).filter(|&e| e <= self.bytes.len()).ok_or_else(|| {
+            format!("truncated: {} bytes of at least {}", self.bytes.len(), self.pos.saturating_add(n))
+        })?;
+        let s = &self.bytes[self.pos..end];
+        self.pos = end;
+        Ok(s)
+    }
+    fn u32(&mut self) -> Result<u32, String> {
+        Ok(u32::from_le_bytes(self.take(4)?.try_into().unwrap_or_default()))
+    }
+    fn u64(&mut self) -> Result<u64, String> {
+        Ok(u64::from_le_bytes(self.take(8)?.try_into().unwrap_or_default()))
+    }
+    fn f64(&mut self) -> Result<f64, String> {
+        self.u64().map(f64::from_bits)
+    }
+    fn str(&mut self) -> Result<&'a str, String> {
+        let n = self.u32()? as usize;
+        std::str::from_utf8(self.take(n)?).map_err(|_| "header string is not UTF-8".to_owned())
+    }
+}

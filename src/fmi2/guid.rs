@@ -1,0 +1,163 @@
+//! The FMU's GUID: a deterministic hash of everything the modelDescription
+//! says about the interface, so that a binary and a modelDescription.xml
+//! that do not belong together are refused by `fmi2Instantiate`.
+//!
+//! [`guid`] is the single source: `fmi2Instantiate` compares against it and the
+//! modelDescription generator writes it. The hash is 128-bit FNV-1a over a
+//! length-prefixed, tagged encoding of the model identifier, this crate's
+//! version and every field of every variable (the encoding is independent of
+//! `Debug` output and of enum discriminant layout).
+
+use super::model::FmuModel;
+use crate::variables::{Causality, Initial, Start, Unit, VarType, Variability, Variable};
+
+const FNV_OFFSET: u128 = 0x6c62272e07bb014262b821756295c58d;
+const FNV_PRIME: u128 = 0x0000000001000000000000000000013B;
+
+/// 128-bit FNV-1a.
+pub fn fnv1a_128(bytes: &[u8]) -> u128 {
+    bytes.iter().fold(FNV_OFFSET, |h, &b| (h ^ b as u128).wrapping_mul(FNV_PRIME))
+}
+
+/// The GUID of model `M`, formatted `{xxxxxxxx-xxxx-xxxx-xxxx-xxxxxxxxxxxx}`.
+pub fn guid<M: FmuModel>() -> String {
+    guid_from_parts(M::MODEL_IDENTIFIER, env!("CARGO_PKG_VERSION"), &M::variables())
+}
+
+/// The GUID from its parts (what [`guid`] hashes).
+pub fn guid_from_parts(model_identifier: &str, version: &str, variables: &[Variable]) -> String {
+    let mut enc = Encoder(Vec::with_capacity(256 * variables.len().max(1)));
+    enc.str(model_identifier);
+    enc.str(version);
+    enc.u64(variables.len() as u64);
+    for v in variables {
+        enc.variable(v);
+    }
+    format_guid(fnv1a_128(&enc.0))
+}
+
+fn format_guid(h: u128) -> String {
+    let hex = format!("{h:032x}");
+    format!("{{{}-{}-{}-{}-{}}}", &hex[0..8], &hex[8..12], &hex[12..16], &hex[16..20], &hex[20..32])
+}
+
+struct Encoder(Vec<u8>);
+
+impl Encoder {
+    fn u8(&mut self, b: u8) {
+        self.0.push(b);
+    }
+    fn u64(&mut self, x: u64) {
+        self.0.extend_from_slice(&x.to_le_bytes());
+    }
+    fn f64(&mut self, x: f64) {
+        self.u64(x.to_bits());
+    }
+    fn str(&mut self, s: &str) {
+        self.u64(s.len() as u64);
+        self.0.extend_from_slice(s.as_bytes());
+    }
+    fn opt_f64(&mut self, x: Option<f64>) {
+        match x {
+            None => self.u8(0),
+            Some(x) => {
+                self.u8(1);
+                self.f64(x);
+            }
+        }
+    }
+
+    fn variable(&mut self, v: &Variable) {
+        self.str(&v.name);
+        self.u64(v.value_reference as u64);
+        self.u8(match v.var_type {
+            VarType::Real => 1,
+            VarType::Integer => 2,
+            VarType::Boolean => 3,
+        });
+        self.u8(match v.causality {
+            Causality::Parameter => 1,
+            Causality::CalculatedParameter => 2,
+            Causality::Input => 3,
+            Causality::Output => 4,
+            Causality::Local => 5,
+            Causality::Independent => 6,
+        });
+        self.u8(match v.variability {
+            Variability::Constant => 1,
+            Variability::Fixed => 2,
+            Variability::Tunable => 3,
+            Variability::Discrete => 4,
+            Variability::Continuous => 5,
+        });
+        self.u8(match v.initial {
+            None => 0,
+            Some(Initial::Exact) => 1,
+            Some(Initial::Approx) => 2,
+            Some(Initial::Calculated) => 3,
+        });
+        match &v.unit {
+            None => self.u8(0),
+            Some(u) => {
+                self.u8(1);
+                self.unit(u);
+            }
+        }
+        self.str(&v.description);
+        match v.start {
+            None => self.u8(0),
+            Some(Start::Real(x)) => {
+                self.u8(1);
+                self.f64(x);
+            }
+            Some(Start::Integer(i)) => {
+                self.u8(2);
+                self.u64(i as i64 as u64);
+            }
+            Some(Start::Boolean(b)) => {
+                self.u8(3);
+                self.u8(b as u8);
+            }
+        }
+        self.u64(v.input_dependencies.len() as u64);
+        for &d in &v.input_dependencies {
+            self.u64(d as u64);
+        }
+        self.opt_f64(v.min);
+        self.opt_f64(v.max);
+    }
+
+    fn unit(&mut self, u: &Unit) {
+        self.str(u.name);
+        for e in [u.base.kg, u.base.m, u.base.s, u.base.a, u.base.rad] {
+            self.u64(e as i64 as u64);
+        }
+        match &u.display {
+            None => self.u8(0),
+            Some(d) => {
+                self.u8(1);
+                self.str(d.name);
+                self.f64(d.factor);
+                self.f64(d.offset);
+            }
+        }
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn fnv_known_values() {
+        // Published FNV-1a 128-bit test vectors.
+        assert_eq!(fnv1a_128(b""), 0x6c62272e07bb014262b821756295c58d);
+        assert_eq!(fnv1a_128(b"a"), 0xd228cb696f1a8caf78912b704e4a8964);
+    }
+
+    #[test]
+    fn format_is_8_4_4_4_12() {
+        let g = format_guid(0x0123456789abcdef0011223344556677);
+        assert_eq!(g, "{01234567-89ab-cdef-0011-223344556677}");
+    }
+}

@@ -1,1 +1,36 @@
-fn main(){}
+//! Speed of the dynamics algorithms and of one integration step.
+//! Run: `cargo bench --bench dynamics` (figures in the issue notes and the README).
+
+use criterion::{black_box, criterion_group, criterion_main, Criterion};
+use fanuc_am100ib::robot::crba::mass_matrix;
+use fanuc_am100ib::robot::drive::MotorInputs;
+use fanuc_am100ib::robot::forward_dynamics::{forward_dynamics, inverse_dynamics};
+use fanuc_am100ib::robot::rnea::rnea;
+use fanuc_am100ib::robot::system::RobotSystem;
+use fanuc_am100ib::robot::{RobotParams, Vec6};
+use fanuc_am100ib::sim::{rk4_step, State};
+
+fn bench(c: &mut Criterion) {
+    let system = RobotSystem::new(RobotParams::default());
+    let model = &system.model;
+    let q = Vec6::new(0.3, -0.4, 0.5, 1.0, -0.7, 0.9);
+    let qd = Vec6::new(0.5, -0.2, 0.3, 1.0, 0.4, -0.8);
+    let qdd = Vec6::new(1.0, 2.0, -1.0, 3.0, 0.5, -2.0);
+    let tau = Vec6::new(100.0, -200.0, 50.0, 5.0, 3.0, 1.0);
+    c.bench_function("forward_dynamics", |b| b.iter(|| forward_dynamics(model, black_box(&q), black_box(&qd), black_box(&tau))));
+    c.bench_function("inverse_dynamics", |b| b.iter(|| inverse_dynamics(model, black_box(&q), black_box(&qd), black_box(&qdd))));
+    c.bench_function("rnea_with_rotations", |b| {
+        b.iter(|| {
+            let rot = model.rotations(black_box(&q));
+            rnea(model, &rot, black_box(&qd), black_box(&qdd), &model.gravity)
+        })
+    });
+    c.bench_function("mass_matrix_with_rotations", |b| b.iter(|| mass_matrix(model, &model.rotations(black_box(&q)))));
+    let state = State::at_rest(q, qd);
+    let inputs = MotorInputs { drive_torque: Vec6::repeat(0.5), friction_torque: Vec6::zeros() };
+    c.bench_function("system_evaluate", |b| b.iter(|| system.evaluate(black_box(&q), black_box(&qd), &inputs)));
+    c.bench_function("rk4_step", |b| b.iter(|| rk4_step(&system, black_box(&state), &inputs, 1e-3)));
+}
+
+criterion_group!(benches, bench);
+criterion_main!(benches);

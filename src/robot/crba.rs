@@ -5,25 +5,19 @@
 //! for a unit acceleration of joint j, carried down to every joint below j.
 
 use super::dynamics::{Body, DynamicModel, JointRotations};
+use super::joints::AxisRotation;
 use super::{Mat3, Mat6, Vec3, N_JOINTS};
-
-/// `[v]x`, the cross-product matrix.
-#[inline]
-fn skew(v: &Vec3) -> Mat3 {
-    Mat3::new(0.0, -v[2], v[1], v[2], 0.0, -v[0], -v[1], v[0], 0.0)
-}
 
 /// A body given in a child frame, expressed about the origin of the parent frame, where
 /// the child frame sits at `offset` with orientation `rot`.
 #[inline]
-fn to_parent(body: &Body, rot: &Mat3, offset: &Vec3) -> Body {
-    let h = rot * body.first_moment;
-    let i_rot = rot * body.inertia * rot.transpose();
-    let px = skew(offset);
-    let hx = skew(&h);
-    // Shift of the reference point by p: I' = I - [p][h] - [h][p] - m [p][p].
-    let inertia = i_rot - px * hx - hx * px - px * px * body.mass;
-    Body { mass: body.mass, first_moment: h + offset * body.mass, inertia }
+fn to_parent(body: &Body, rot: &AxisRotation, p: &Vec3) -> Body {
+    let h = rot.apply(&body.first_moment);
+    let m = body.mass;
+    // Shift of the reference point by p: I' = I - [p][h] - [h][p] - m [p][p], with
+    // [a][b] = b a^T - (a.b) 1.
+    let shift = Mat3::identity() * (2.0 * p.dot(&h) + m * p.norm_squared()) - h * p.transpose() - p * h.transpose() - p * p.transpose() * m;
+    Body { mass: m, first_moment: h + p * m, inertia: rot.conjugate_symmetric(&body.inertia) + shift }
 }
 
 /// The arm's mass matrix (kg.m2) in physical joint coordinates, rotor inertia excluded.
@@ -42,8 +36,8 @@ pub fn mass_matrix(model: &DynamicModel, rot: &JointRotations) -> Mat6 {
         m[(j, j)] = axis.dot(&n);
         for i in (0..j).rev() {
             let r = &rot.0[i + 1];
-            f = r * f;
-            n = r * n + model.offsets[i + 1].cross(&f);
+            f = r.apply(&f);
+            n = r.apply(&n) + model.offsets[i + 1].cross(&f);
             let value = model.axes[i].sign * n[model.axes[i].index()];
             m[(i, j)] = value;
             m[(j, i)] = value;

@@ -5,7 +5,7 @@
 //! link's inertia is shifted to its frame origin, and the rotor inertias are reflected
 //! through the gears (`N^2 Jm`, the "armature" of Pinocchio and MuJoCo).
 
-use super::joints::{JointAxis, JOINT_AXES};
+use super::joints::{AxisRotation, JointAxis, JOINT_AXES};
 use super::kinematics::FLANGE_ROTATION;
 use super::params::{Inertial, RobotParams};
 use super::{Mat3, Vec3, Vec6, N_JOINTS};
@@ -58,7 +58,7 @@ pub struct DynamicModel {
 /// The rotation of each link frame relative to its parent for one set of joint angles;
 /// computed once and shared by the algorithms of one evaluation.
 #[derive(Debug, Clone, Copy)]
-pub struct JointRotations(pub [Mat3; N_JOINTS]);
+pub struct JointRotations(pub [AxisRotation; N_JOINTS]);
 
 impl DynamicModel {
     pub fn new(params: &RobotParams) -> Self {
@@ -81,6 +81,6 @@ impl DynamicModel {
     /// Joint rotations for physical angles `theta` (rad).
     #[inline]
     pub fn rotations(&self, theta: &Vec6) -> JointRotations {
-        JointRotations(std::array::from_fn(|i| self.axes[i].rotation(theta[i])))
+        JointRotations(std::array::from_fn(|i| self.axes[i].axis_rotation(theta[i])))
     }
 }

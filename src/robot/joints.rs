@@ -58,6 +58,13 @@ impl JointAxis {
         }
     }
 
+    /// [`JointAxis::rotation`] as an [`AxisRotation`].
+    #[inline]
+    pub fn axis_rotation(&self, theta: f64) -> AxisRotation {
+        let (sin, cos) = (self.sign * theta).sin_cos();
+        AxisRotation { axis: self.axis, sin, cos }
+    }
+
     /// Rotation of the child frame relative to the parent frame for a physical joint
     /// angle `theta` (rad): a rotation by `sign * theta` about the axis.
     #[inline]
@@ -67,6 +74,51 @@ impl JointAxis {
             Axis::X => Mat3::new(1.0, 0.0, 0.0, 0.0, c, -s, 0.0, s, c),
             Axis::Y => Mat3::new(c, 0.0, s, 0.0, 1.0, 0.0, -s, 0.0, c),
             Axis::Z => Mat3::new(c, -s, 0.0, s, c, 0.0, 0.0, 0.0, 1.0),
+        }
+    }
+}
+
+/// A rotation about one coordinate axis, kept as its sine and cosine: applying it to a
+/// vector mixes two components (4 multiplications instead of a 3x3 product's 9). The
+/// dynamics algorithms use it for the joint rotations, whose axes are coordinate axes.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct AxisRotation {
+    pub axis: Axis,
+    pub sin: f64,
+    pub cos: f64,
+}
+
+impl AxisRotation {
+    /// `R v`.
+    #[inline(always)]
+    pub fn apply(&self, v: &Vec3) -> Vec3 {
+        self.turn(v, self.sin)
+    }
+
+    /// `R^T v`.
+    #[inline(always)]
+    pub fn apply_inverse(&self, v: &Vec3) -> Vec3 {
+        self.turn(v, -self.sin)
+    }
+
+    /// `R M R^T` of a symmetric matrix `m`.
+    #[inline(always)]
+    pub fn conjugate_symmetric(&self, m: &Mat3) -> Mat3 {
+        let rm = Mat3::from_columns(&[self.apply(&m.column(0).into()), self.apply(&m.column(1).into()), self.apply(&m.column(2).into())]);
+        let t = rm.transpose();
+        Mat3::from_columns(&[self.apply(&t.column(0).into()), self.apply(&t.column(1).into()), self.apply(&t.column(2).into())])
+    }
+
+    /// Rotation by the angle whose sine is `s` (the cosine is `self.cos`) about the axis:
+    /// in the plane (i, j) that follows the axis cyclically, `v_i' = c v_i - s v_j`,
+    /// `v_j' = s v_i + c v_j`.
+    #[inline(always)]
+    fn turn(&self, v: &Vec3, s: f64) -> Vec3 {
+        let c = self.cos;
+        match self.axis {
+            Axis::X => Vec3::new(v.x, c * v.y - s * v.z, s * v.y + c * v.z),
+            Axis::Y => Vec3::new(s * v.z + c * v.x, v.y, c * v.z - s * v.x),
+            Axis::Z => Vec3::new(c * v.x - s * v.y, s * v.x + c * v.y, v.z),
         }
     }
 }
@@ -120,6 +172,19 @@ mod tests {
         let r_ref = JOINT_AXES[1].rotation(-0.3);
         assert!((r - r_ref).norm() < 1e-15);
         assert!((r * a.unit_vector() - a.unit_vector()).norm() < 1e-15);
+    }
+
+    #[test]
+    fn axis_rotation_equals_the_matrix() {
+        let v = Vec3::new(0.3, -1.2, 0.7);
+        let m = Mat3::new(2.0, 0.1, -0.3, 0.1, 1.5, 0.2, -0.3, 0.2, 1.1);
+        for a in JOINT_AXES {
+            let r = a.rotation(0.8);
+            let fast = a.axis_rotation(0.8);
+            assert!((fast.apply(&v) - r * v).norm() < 1e-15);
+            assert!((fast.apply_inverse(&v) - r.transpose() * v).norm() < 1e-15);
+            assert!((fast.conjugate_symmetric(&m) - r * m * r.transpose()).norm() < 1e-14);
+        }
     }
 
     #[test]

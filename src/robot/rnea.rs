@@ -4,6 +4,9 @@
 //! upward acceleration of the base). Backward pass: forces and moments from the flange
 //! in, each joint's torque being the moment about its axis. Rotor inertia is not part
 //! of the arm: see [`crate::robot::forward_dynamics`] for the drive side.
+//!
+//! Joint axes are coordinate axes of the link frames, so "axis times rate" is one
+//! component and the joint rotations are [`AxisRotation`](super::joints::AxisRotation)s.
 
 use super::dynamics::{DynamicModel, JointRotations};
 use super::{Vec3, Vec6, N_JOINTS};
@@ -18,21 +21,19 @@ pub fn rnea(model: &DynamicModel, rot: &JointRotations, qd: &Vec6, qdd: &Vec6, g
     let mut wd = Vec3::zeros();
     let mut vd = -gravity;
     for i in 0..N_JOINTS {
-        let rt = rot.0[i].transpose();
+        let r = &rot.0[i];
         let p = &model.offsets[i];
         let k = model.axes[i].index();
         let s = model.axes[i].sign;
         // Acceleration of this link's origin, in its own frame.
-        vd = rt * (vd + wd.cross(p) + w.cross(&w.cross(p)));
-        let w_parent = rt * w;
-        let wd_parent = rt * wd;
-        w = w_parent;
-        w[k] += s * qd[i];
-        // wd = R^T wd_parent + (R^T w_parent) x (axis qd) + axis qdd
+        vd = r.apply_inverse(&(vd + wd.cross(p) + w.cross(&w.cross(p))));
+        let w_parent = r.apply_inverse(&w);
         let mut axis_rate = Vec3::zeros();
         axis_rate[k] = s * qd[i];
-        wd = wd_parent + w_parent.cross(&axis_rate);
+        // wd = R^T wd_parent + (R^T w_parent) x (axis qd) + axis qdd
+        wd = r.apply_inverse(&wd) + w_parent.cross(&axis_rate);
         wd[k] += s * qdd[i];
+        w = w_parent + axis_rate;
         let b = &model.bodies[i];
         let h = &b.first_moment;
         force[i] = vd * b.mass + wd.cross(h) + w.cross(&w.cross(h));
@@ -41,8 +42,9 @@ pub fn rnea(model: &DynamicModel, rot: &JointRotations, qd: &Vec6, qdd: &Vec6, g
     let mut tau = Vec6::zeros();
     for i in (0..N_JOINTS).rev() {
         if i + 1 < N_JOINTS {
-            let f_child = rot.0[i + 1] * force[i + 1];
-            let n_child = rot.0[i + 1] * moment[i + 1] + model.offsets[i + 1].cross(&f_child);
+            let r = &rot.0[i + 1];
+            let f_child = r.apply(&force[i + 1]);
+            let n_child = r.apply(&moment[i + 1]) + model.offsets[i + 1].cross(&f_child);
             force[i] += f_child;
             moment[i] += n_child;
         }

@@ -233,6 +233,15 @@ impl RobotFmu {
     }
 
     fn output(&self, vr: u32) -> Option<f64> {
+        if !self.initialized {
+            // Start values read back exactly as set (the J3 conversion would round).
+            if let Some(i) = axis_of(vr, VR_JOINT_ANGLE) {
+                return Some(self.start_angle[i]);
+            }
+            if let Some(i) = axis_of(vr, VR_JOINT_SPEED) {
+                return Some(self.start_speed[i]);
+            }
+        }
         let o = &self.outputs;
         let blocks: [(u32, &Vec6); 8] = [
             (VR_JOINT_ANGLE, &o.joint_angle),

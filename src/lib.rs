@@ -11,3 +11,6 @@ pub mod model_description;
 pub mod robot;
 pub mod sim;
 pub mod variables;
+
+// The 34 FMI 2.0 functions of the shared library, for the robot model.
+export_fmi2!(crate::fmu::RobotFmu);

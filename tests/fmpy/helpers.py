@@ -1,0 +1,124 @@
+"""Helpers shared by the FMPy tests that drive the FMU as a user would (no fixtures here:
+the fixtures are in conftest.py).
+
+- read_validation_tables(repo_root): the paper's four FK tests (tests/data/validation-tables.csv)
+- new_slave(unzipped, md, ...): an instantiated FMU2Slave, optionally with a Python logger
+- initialize(slave, vr, reals=..., booleans=..., start=0, stop=None): setupExperiment,
+  start values, enter/exit initialization
+- get(slave, vr, names): {name: value} of the named Real variables
+- run(slave, vr, names, t0, t_end, dt): step from t0 to t_end (the last step ends exactly on
+  t_end) recording the named variables after each step
+- close(slave): terminate (if possible) and free
+"""
+import csv
+import math
+from ctypes import c_void_p
+
+import numpy as np
+from fmpy.fmi2 import (
+    FMU2Slave,
+    fmi2CallbackAllocateMemoryTYPE,
+    fmi2CallbackFreeMemoryTYPE,
+    fmi2CallbackFunctions,
+    fmi2CallbackLoggerTYPE,
+    fmi2StepFinishedTYPE,
+)
+from fmpy import calloc, free
+
+AXES = range(1, 7)
+
+
+def joint(i, quantity):
+    return f"joint[{i}].{quantity}"
+
+
+def read_validation_tables(repo_root):
+    """Rows of validation-tables.csv as dicts of floats (the '#' lines are comments)."""
+    path = repo_root / "tests" / "data" / "validation-tables.csv"
+    with open(path, newline="") as f:
+        lines = [line for line in f if not line.startswith("#")]
+    return [{k: float(v) for k, v in row.items()} for row in csv.DictReader(lines)]
+
+
+class LogRecorder:
+    """An fmi2CallbackFunctions whose logger appends (status, category, message)."""
+
+    def __init__(self):
+        self.messages = []
+
+        def log(_env, _instance, status, category, message):
+            self.messages.append((status, category.decode(), message.decode()))
+
+        # Keep references to the ctypes callbacks: the FMU holds raw pointers.
+        self._logger = fmi2CallbackLoggerTYPE(log)
+        self._alloc = fmi2CallbackAllocateMemoryTYPE(calloc)
+        self._free = fmi2CallbackFreeMemoryTYPE(free)
+        self.callbacks = fmi2CallbackFunctions()
+        self.callbacks.logger = self._logger
+        self.callbacks.allocateMemory = self._alloc
+        self.callbacks.freeMemory = self._free
+        self.callbacks.stepFinished = fmi2StepFinishedTYPE()
+        self.callbacks.componentEnvironment = c_void_p()
+
+
+def new_slave(unzipped, md, instance_name="instance", logging_on=False, callbacks=None):
+    slave = FMU2Slave(
+        guid=md.guid,
+        unzipDirectory=unzipped,
+        modelIdentifier=md.coSimulation.modelIdentifier,
+        instanceName=instance_name,
+    )
+    slave.instantiate(loggingOn=logging_on, callbacks=callbacks)
+    return slave
+
+
+def close(slave):
+    try:
+        slave.terminate()
+    except Exception:
+        pass  # not initialized or in an error state
+    slave.freeInstance()
+
+
+def initialize(slave, vr, reals=None, booleans=None, start=0.0, stop=None):
+    slave.setupExperiment(startTime=start, stopTime=stop)
+    reals = reals or {}
+    booleans = booleans or {}
+    if reals:
+        slave.setReal([vr[n] for n in reals], list(reals.values()))
+    if booleans:
+        slave.setBoolean([vr[n] for n in booleans], list(booleans.values()))
+    slave.enterInitializationMode()
+    slave.exitInitializationMode()
+
+
+def get(slave, vr, names):
+    return dict(zip(names, slave.getReal([vr[n] for n in names])))
+
+
+def run(slave, vr, names, t0, t_end, dt):
+    """Steps of dt from t0 (the grid t0 + k*dt, the last step shortened to end on t_end).
+    Returns (times, values[len(times), len(names)]) including the row at t0."""
+    refs = [vr[n] for n in names]
+    times, rows = [t0], [slave.getReal(refs)]
+    k, t = 0, t0
+    while t < t_end and not math.isclose(t, t_end, rel_tol=0, abs_tol=1e-12):
+        k += 1
+        t_next = min(t0 + k * dt, t_end)
+        if math.isclose(t_next, t_end, rel_tol=0, abs_tol=1e-12):
+            t_next = t_end
+        slave.doStep(currentCommunicationPoint=t, communicationStepSize=t_next - t)
+        t = t_next
+        times.append(t)
+        rows.append(slave.getReal(refs))
+    return np.array(times), np.array(rows)
+
+
+def frictionless():
+    """Start values that switch every friction term off."""
+    return {f"drive[{i}].{k}": 0.0 for i in AXES for k in ("viscous", "coulomb")}
+
+
+def angles(degrees):
+    """{joint[i].angle: rad} for six controller angles in degrees."""
+    return {joint(i, "angle"): math.radians(d) for i, d in zip(AXES, degrees)}

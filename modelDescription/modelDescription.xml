@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="Fanuc AM100iB" guid="{f4b14c31-eb04-e38f-f48f-6fa189d32a14}" description="Fanuc AM100iB (ARC Mate 100iB) six-axis arc-welding robot: rigid-body dynamics with gear, rotor inertia and friction per axis; driving and friction torques on the motor shafts in; joint and motor kinematics, member and motor loading torques, TCP pose and energies out." generationTool="fanuc_am100ib 0.1.0 (Rust)" variableNamingConvention="structured">
+<fmiModelDescription fmiVersion="2.0" modelName="Fanuc AM100iB" guid="{e290270f-68f0-ffd2-38b4-07df88d4055b}" description="Fanuc AM100iB (ARC Mate 100iB) six-axis arc-welding robot: rigid-body dynamics with gear, rotor inertia and friction per axis; driving and friction torques on the motor shafts in; joint and motor kinematics, member and motor loading torques, TCP pose and energies out." generationTool="fanuc_am100ib 0.1.0 (Rust)" variableNamingConvention="structured">
   <CoSimulation modelIdentifier="FanucAM100iB" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="false" maxOutputDerivativeOrder="0" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
   <UnitDefinitions>
     <Unit name="J">
@@ -51,8 +51,12 @@
     </Unit>
   </UnitDefinitions>
   <LogCategories>
-    <Category name="logStatusError" description="Errors and refused calls"/>
-    <Category name="logAll" description="Every FMI call"/>
+    <Category name="logStatusWarning" description="Messages of calls that return fmi2Warning"/>
+    <Category name="logStatusDiscard" description="Messages of calls that return fmi2Discard (always sent)"/>
+    <Category name="logStatusError" description="Messages of calls that return fmi2Error (always sent)"/>
+    <Category name="logStatusFatal" description="Messages of calls that return fmi2Fatal (always sent)"/>
+    <Category name="logCalls" description="Every FMI function call with its arguments"/>
+    <Category name="logAll" description="All of the above"/>
   </LogCategories>
   <DefaultExperiment startTime="0" stopTime="2" stepSize="0.01"/>
   <ModelVariables>

@@ -16,33 +16,7 @@ use serde::Serialize;
 use crate::fmi2::FmuModel;
 use crate::variables::{Causality, Initial, Start, Unit, VarType, Variability, Variable};
 
-// Until the FMI layer provides `guid` and `LOG_CATEGORIES`, a stand-in of the same
-// shape; replaced by `use crate::fmi2 as fmi2_api;` when they land.
-use pending_fmi2 as fmi2_api;
-mod pending_fmi2 {
-    use crate::fmi2::FmuModel;
-    pub const LOG_CATEGORIES: &[(&str, &str)] = &[
-        ("logStatusError", "Errors and refused calls"),
-        ("logAll", "Every FMI call"),
-    ];
-    pub fn guid<M: FmuModel>() -> String {
-        let text = format!("{}{:?}", M::MODEL_IDENTIFIER, M::variables());
-        let mut h: u128 = 0x6c62272e07bb014262b821756295c58d;
-        for b in text.bytes() {
-            h ^= b as u128;
-            h = h.wrapping_mul(0x0000000001000000000000000000013B);
-        }
-        let x = format!("{h:032x}");
-        format!(
-            "{{{}-{}-{}-{}-{}}}",
-            &x[..8],
-            &x[8..12],
-            &x[12..16],
-            &x[16..20],
-            &x[20..]
-        )
-    }
-}
+use crate::fmi2 as fmi2_api;
 
 /// The `modelDescription.xml` of `M`, as UTF-8 text with an XML declaration.
 pub fn render<M: FmuModel>() -> String {
@@ -868,7 +842,6 @@ pub mod testing {
             Ok(Dummy)
         }
     }
-
 }
 
 #[cfg(test)]

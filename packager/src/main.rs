@@ -137,9 +137,8 @@ fn write_file(path: &Path, bytes: &[u8]) -> Result<(), String> {
 
 type Model = fanuc_am100ib::fmu::RobotFmu;
 
-// Interim until `robot::urdf::to_urdf` lands: a URDF with the robot's name only.
 fn model_urdf() -> String {
-    "<?xml version=\"1.0\"?>\n<robot name=\"FanucAM100iB\"/>\n".to_string()
+    fanuc_am100ib::robot::urdf::to_urdf(&fanuc_am100ib::robot::params::RobotParams::default())
 }
 
 fn main() -> ExitCode {

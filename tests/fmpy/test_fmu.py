@@ -88,7 +88,7 @@ def test_default_experiment_simulates(fmu_path, model_description):
     experiment = model_description.defaultExperiment
     result = simulate_fmu(fmu_path)  # the DefaultExperiment, inputs at their start values
     assert len(result) >= 2
-    assert result["time"][0] == experiment.startTime
-    assert np.isclose(result["time"][-1], experiment.stopTime)
+    assert result["time"][0] == float(experiment.startTime)  # FMPy keeps the attribute text
+    assert np.isclose(result["time"][-1], float(experiment.stopTime))
     for name in result.dtype.names:
         assert np.all(np.isfinite(result[name])), name

@@ -2,7 +2,8 @@
 the fixtures are in conftest.py).
 
 - read_validation_tables(repo_root): the paper's four FK tests (tests/data/validation-tables.csv)
-- new_slave(unzipped, md, ...): an instantiated FMU2Slave, optionally with a Python logger
+- log_recorder(): the session's Python logger (callbacks for FMU2Slave.instantiate)
+- new_slave(unzipped, md, ...): an instantiated FMU2Slave, optionally with those callbacks
 - initialize(slave, vr, reals=..., booleans=..., start=0, stop=None): setupExperiment,
   start values, enter/exit initialization
 - get(slave, vr, names): {name: value} of the named Real variables
@@ -23,7 +24,10 @@ from fmpy.fmi2 import (
     fmi2CallbackLoggerTYPE,
     fmi2StepFinishedTYPE,
 )
+from ctypes import byref
+
 from fmpy import calloc, free
+from fmpy.logging import addLoggerProxy
 
 AXES = range(1, 7)
 
@@ -41,13 +45,21 @@ def read_validation_tables(repo_root):
 
 
 class LogRecorder:
-    """An fmi2CallbackFunctions whose logger appends (status, category, message)."""
+    """An fmi2CallbackFunctions whose logger appends (instance, status, category, message).
+
+    The FMI logger is variadic (printf-style; this FMU passes "%s" and the text); ctypes
+    cannot pass variadic arguments to Python, so, as simulate_fmu(logger=...) does, FMPy's
+    native proxy (addLoggerProxy) formats the message first. That proxy keeps ONE global
+    target per process: installing it again re-routes the messages of every instance
+    (including those made with FMPy's default callbacks) to the last logger, and a logger
+    that was garbage collected crashes the process. Hence one recorder for the whole
+    session (log_recorder()); tests tell their messages apart by instance name."""
 
     def __init__(self):
         self.messages = []
 
-        def log(_env, _instance, status, category, message):
-            self.messages.append((status, category.decode(), message.decode()))
+        def log(_env, instance, status, category, message):
+            self.messages.append((instance.decode(), status, category.decode(), message.decode()))
 
         # Keep references to the ctypes callbacks: the FMU holds raw pointers.
         self._logger = fmi2CallbackLoggerTYPE(log)
@@ -59,6 +71,21 @@ class LogRecorder:
         self.callbacks.freeMemory = self._free
         self.callbacks.stepFinished = fmi2StepFinishedTYPE()
         self.callbacks.componentEnvironment = c_void_p()
+        addLoggerProxy(byref(self.callbacks))
+
+    def of(self, instance, status=None):
+        """The messages logged by `instance` (with that status, if given)."""
+        return [m for i, st, _, m in self.messages if i == instance and (status is None or st == status)]
+
+
+_RECORDER = []
+
+
+def log_recorder():
+    """The session's LogRecorder (made on first use, never freed)."""
+    if not _RECORDER:
+        _RECORDER.append(LogRecorder())
+    return _RECORDER[0]
 
 
 def new_slave(unzipped, md, instance_name="instance", logging_on=False, callbacks=None):

@@ -83,9 +83,10 @@ def test_initial_acceleration_is_the_derivative_of_speed(slave, vr):
     fd_2h = (v[2, 0] - v[0, 0]) / (2 * h)
     assert a0 > 0
     assert abs((2 * fd_h - fd_2h) - a0) < 1e-5 * abs(a0), (a0, fd_h, fd_2h)
-    # The plain difference is off by a'(0) h / 2, a'(0) from the acceleration outputs.
+    # The acceleration falls as Coulomb friction builds up with speed (which is why the plain
+    # forward difference, off by a'(0) h / 2, is not good enough on its own).
     _, a = run(s, vr, [joint(1, "acceleration")], 2 * h, 3 * h, h)
-    assert a[0, 0] < a0  # friction builds up
+    assert a[0, 0] < a0
 
 
 # ---------------------------------------------------------------- communication grid

@@ -3,37 +3,122 @@
 //! Composite bodies are accumulated from the flange in, each shifted to its parent's
 //! frame origin; column j of the matrix is the force that the composite body of j needs
 //! for a unit acceleration of joint j, carried down to every joint below j.
+//!
+//! Composite inertias are kept as the six numbers of a symmetric tensor ([`Sym3`]) and
+//! turned about coordinate axes in closed form: this halves the cost of the algorithm
+//! against 3x3 matrix products (profiled with callgrind, `examples/profile_dynamics.rs`).
 
-use super::dynamics::{Body, DynamicModel, JointRotations};
-use super::joints::AxisRotation;
+use super::dynamics::{DynamicModel, JointRotations};
+use super::joints::{Axis, AxisRotation};
 use super::{Mat3, Mat6, Vec3, N_JOINTS};
 
-/// A body given in a child frame, expressed about the origin of the parent frame, where
-/// the child frame sits at `offset` with orientation `rot`.
-#[inline]
-fn to_parent(body: &Body, rot: &AxisRotation, p: &Vec3) -> Body {
-    let h = rot.apply(&body.first_moment);
-    let m = body.mass;
-    // Shift of the reference point by p: I' = I - [p][h] - [h][p] - m [p][p], with
-    // [a][b] = b a^T - (a.b) 1.
-    let shift = Mat3::identity() * (2.0 * p.dot(&h) + m * p.norm_squared()) - h * p.transpose() - p * h.transpose() - p * p.transpose() * m;
-    Body { mass: m, first_moment: h + p * m, inertia: rot.conjugate_symmetric(&body.inertia) + shift }
+/// A symmetric 3x3 tensor.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Sym3 {
+    pub xx: f64,
+    pub yy: f64,
+    pub zz: f64,
+    pub xy: f64,
+    pub xz: f64,
+    pub yz: f64,
+}
+
+impl Sym3 {
+    pub fn from_matrix(m: &Mat3) -> Self {
+        Sym3 { xx: m[(0, 0)], yy: m[(1, 1)], zz: m[(2, 2)], xy: m[(0, 1)], xz: m[(0, 2)], yz: m[(1, 2)] }
+    }
+
+    #[inline(always)]
+    fn column(&self, k: usize) -> Vec3 {
+        match k {
+            0 => Vec3::new(self.xx, self.xy, self.xz),
+            1 => Vec3::new(self.xy, self.yy, self.yz),
+            _ => Vec3::new(self.xz, self.yz, self.zz),
+        }
+    }
+
+    /// `R S R^T` for a rotation about a coordinate axis. In the plane (i, j) that
+    /// follows the axis k cyclically:
+    /// `ii' = c^2 ii - 2cs ij + s^2 jj`, `jj' = s^2 ii + 2cs ij + c^2 jj`,
+    /// `ij' = cs (ii - jj) + (c^2 - s^2) ij`, `ik' = c ik - s jk`, `jk' = s ik + c jk`.
+    #[inline(always)]
+    fn rotated(&self, r: &AxisRotation) -> Sym3 {
+        let (c, s) = (r.cos, r.sin);
+        let turn = |ii: f64, jj: f64, ij: f64, ik: f64, jk: f64| {
+            let (cc, ss, cs) = (c * c, s * s, c * s);
+            (
+                cc * ii - 2.0 * cs * ij + ss * jj,
+                ss * ii + 2.0 * cs * ij + cc * jj,
+                cs * (ii - jj) + (cc - ss) * ij,
+                c * ik - s * jk,
+                s * ik + c * jk,
+            )
+        };
+        match r.axis {
+            Axis::X => {
+                let (yy, zz, yz, xy, xz) = turn(self.yy, self.zz, self.yz, self.xy, self.xz);
+                Sym3 { xx: self.xx, yy, zz, xy, xz, yz }
+            }
+            Axis::Y => {
+                let (zz, xx, xz, yz, xy) = turn(self.zz, self.xx, self.xz, self.yz, self.xy);
+                Sym3 { xx, yy: self.yy, zz, xy, xz, yz }
+            }
+            Axis::Z => {
+                let (xx, yy, xy, xz, yz) = turn(self.xx, self.yy, self.xy, self.xz, self.yz);
+                Sym3 { xx, yy, zz: self.zz, xy, xz, yz }
+            }
+        }
+    }
+}
+
+/// Mass, first moment and inertia about the frame origin of a composite body.
+#[derive(Debug, Clone, Copy)]
+struct Composite {
+    mass: f64,
+    first_moment: Vec3,
+    inertia: Sym3,
+}
+
+impl Composite {
+    /// Adds `child`, given in a frame at `p` with orientation `r` relative to this one.
+    /// Shift of the reference point by p: `I' = I - [p][h] - [h][p] - m [p][p]` with
+    /// `[a][b] = b a^T - (a.b) 1`, i.e. `I' = I + (2 p.h + m |p|^2) 1 - h p^T - p h^T - m p p^T`.
+    #[inline(always)]
+    fn add_child(&mut self, child: &Composite, r: &AxisRotation, p: &Vec3) {
+        let h = r.apply(&child.first_moment);
+        let m = child.mass;
+        let i = child.inertia.rotated(r);
+        let a = 2.0 * p.dot(&h) + m * p.norm_squared();
+        let off = |u: usize, v: usize| -(h[u] * p[v] + p[u] * h[v]) - m * p[u] * p[v];
+        self.inertia.xx += i.xx + a + off(0, 0);
+        self.inertia.yy += i.yy + a + off(1, 1);
+        self.inertia.zz += i.zz + a + off(2, 2);
+        self.inertia.xy += i.xy + off(0, 1);
+        self.inertia.xz += i.xz + off(0, 2);
+        self.inertia.yz += i.yz + off(1, 2);
+        self.first_moment += h + p * m;
+        self.mass += m;
+    }
 }
 
 /// The arm's mass matrix (kg.m2) in physical joint coordinates, rotor inertia excluded.
 pub fn mass_matrix(model: &DynamicModel, rot: &JointRotations) -> Mat6 {
-    let mut composite = model.bodies;
+    let mut composite: [Composite; N_JOINTS] = std::array::from_fn(|i| {
+        let b = &model.bodies[i];
+        Composite { mass: b.mass, first_moment: b.first_moment, inertia: Sym3::from_matrix(&b.inertia) }
+    });
     for i in (1..N_JOINTS).rev() {
-        let shifted = to_parent(&composite[i], &rot.0[i], &model.offsets[i]);
-        composite[i - 1] = composite[i - 1].merged(&shifted);
+        let child = composite[i];
+        composite[i - 1].add_child(&child, &rot.0[i], &model.offsets[i]);
     }
     let mut m = Mat6::zeros();
     for j in 0..N_JOINTS {
+        let (k, sign) = (model.axes[j].index(), model.axes[j].sign);
         let axis = model.axes[j].unit_vector();
         let c = &composite[j];
         let mut f = axis.cross(&c.first_moment);
-        let mut n = c.inertia * axis;
-        m[(j, j)] = axis.dot(&n);
+        let mut n = c.inertia.column(k) * sign;
+        m[(j, j)] = sign * n[k];
         for i in (0..j).rev() {
             let r = &rot.0[i + 1];
             f = r.apply(&f);

@@ -5,9 +5,10 @@ usage: python build/demo.py <fmu> <results.csv>
 Input: zero torque on every motor (drive[i].torque = 0 and drive[i].friction = 0
 for the whole run). Holding the arm against gravity needs motor torques that depend
 on the pose and on the estimated masses, so none are guessed here: with zero input
-the brakes are, in effect, released and the arm moves from its initial pose under
-gravity alone (the model's hard stops end the fall). The run writes every output
-to the CSV and prints where the joints and the TCP ended up.
+the brakes are, in effect, released and the arm falls from its initial pose under
+gravity alone, slowed only by the drives' friction and rotor inertia (and by the
+hard stops, should a joint pass its limit). The run writes every output to the CSV
+and prints where the joints and the TCP ended up.
 """
 import math
 import pathlib

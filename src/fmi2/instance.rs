@@ -70,6 +70,8 @@ impl<M: FmuModel> Instance<M> {
         let mut variables = M::variables();
         variables.sort_by_key(|v| v.value_reference);
         let state_tag = snapshot_tag(&guid);
+        // Room for a set of every variable, so that the step loop's sets never allocate.
+        let undo = Vec::with_capacity(variables.len());
         Instance {
             model,
             layer: LayerState::fresh(),
@@ -78,7 +80,7 @@ impl<M: FmuModel> Instance<M> {
             resource_dir,
             guid,
             state_tag,
-            undo: Vec::new(),
+            undo,
         }
     }
 

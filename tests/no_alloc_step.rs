@@ -1,0 +1,99 @@
+//! The step loop of a co-simulation master allocates nothing on the heap:
+//! after initialization, `fmi2SetReal` (inputs), `fmi2DoStep` (h = 0.01, ten
+//! RK4 substeps at the default solver.step) and `fmi2GetReal` (every Real)
+//! with logging off. A counting global allocator (this test binary only)
+//! counts the allocations made by the measuring thread.
+#![cfg(not(all(target_arch = "aarch64", target_vendor = "apple")))]
+
+mod robot_harness;
+
+use std::alloc::{GlobalAlloc, Layout, System};
+use std::cell::Cell;
+use std::sync::atomic::{AtomicUsize, Ordering};
+
+use fanuc_am100ib::fmi2::types::fmi2Status::fmi2OK;
+use robot_harness::{real_vrs, vr_of, Fmu};
+
+struct Counting;
+
+static ALLOCATIONS: AtomicUsize = AtomicUsize::new(0);
+
+thread_local! {
+    // Const-initialized and without destructor: reading it never allocates.
+    static COUNTING: Cell<bool> = const { Cell::new(false) };
+}
+
+fn count() {
+    if COUNTING.with(Cell::get) {
+        ALLOCATIONS.fetch_add(1, Ordering::Relaxed);
+    }
+}
+
+unsafe impl GlobalAlloc for Counting {
+    unsafe fn alloc(&self, layout: Layout) -> *mut u8 {
+        count();
+        System.alloc(layout)
+    }
+    unsafe fn alloc_zeroed(&self, layout: Layout) -> *mut u8 {
+        count();
+        System.alloc_zeroed(layout)
+    }
+    unsafe fn realloc(&self, ptr: *mut u8, layout: Layout, new_size: usize) -> *mut u8 {
+        count();
+        System.realloc(ptr, layout, new_size)
+    }
+    unsafe fn dealloc(&self, ptr: *mut u8, layout: Layout) {
+        System.dealloc(ptr, layout)
+    }
+}
+
+#[global_allocator]
+static GLOBAL: Counting = Counting;
+
+/// Allocations made by this thread while `f` runs.
+fn allocations_in(f: impl FnOnce()) -> usize {
+    let before = ALLOCATIONS.load(Ordering::Relaxed);
+    COUNTING.with(|c| c.set(true));
+    f();
+    COUNTING.with(|c| c.set(false));
+    ALLOCATIONS.load(Ordering::Relaxed) - before
+}
+
+#[test]
+fn the_counter_sees_allocations() {
+    assert!(allocations_in(|| drop(std::hint::black_box(vec![1u8; 16]))) >= 1);
+    assert_eq!(allocations_in(|| {
+        std::hint::black_box([0u8; 16]);
+    }), 0);
+}
+
+#[test]
+fn set_inputs_step_get_outputs_allocates_nothing() {
+    let fmu = Fmu::initialized("no-alloc");
+    let inputs: Vec<u32> = (1..=6)
+        .flat_map(|i| [vr_of(&format!("drive[{i}].torque")), vr_of(&format!("drive[{i}].friction"))])
+        .collect();
+    let outputs = real_vrs();
+    let mut values = vec![0.0; inputs.len()];
+    let mut out = vec![0.0; outputs.len()];
+    let single = [inputs[0]];
+    let mut status = Vec::with_capacity(1000);
+    const STEPS: usize = 200;
+
+    let n = allocations_in(|| {
+        for k in 0..STEPS {
+            for (j, v) in values.iter_mut().enumerate() {
+                *v = 0.5 * ((k + j) as f64 * 0.1).sin();
+            }
+            status.push(fmu.set_real(&inputs, &values));
+            status.push(fmu.set_real(&single, &values[..1]));
+            status.push(fmu.step(fmu.time(), 0.01));
+            status.push(fmu.get_real_into(&outputs, &mut out));
+        }
+    });
+    assert!(status.iter().all(|s| *s == fmi2OK), "{}", fmu.last());
+    assert_eq!(status.len(), 4 * STEPS);
+    assert!((fmu.time() - 0.01 * STEPS as f64).abs() < 1e-9);
+    assert!(out.iter().all(|x| x.is_finite()));
+    assert_eq!(n, 0, "{n} heap allocations in {STEPS} set/step/get rounds");
+}

@@ -1,0 +1,472 @@
+//! In-process tests of the real robot FMU ([`RobotFmu`]) through its C API:
+//! the generic `fmi2::api::*::<RobotFmu>` functions (and, once, the exported
+//! `fmi2*` symbols). What the FMI layer does generically is tested with a
+//! dummy model in `tests/c_api.rs`; here it is the robot's variable table,
+//! its refusals, its undo of refused sets, divergence, FMU states and threads.
+#![cfg(not(all(target_arch = "aarch64", target_vendor = "apple")))]
+
+mod robot_harness;
+
+use std::ptr::null_mut;
+
+use fanuc_am100ib::fmi2::state_machine::State;
+use fanuc_am100ib::fmi2::types::*;
+use fanuc_am100ib::variables::{Start, VarType, Variable};
+use fmi2Status::*;
+use robot_harness::{real_vrs, variables, vr_of, Fmu, R};
+
+const H: f64 = 0.01;
+
+fn torque(i: usize) -> u32 {
+    vr_of(&format!("drive[{i}].torque"))
+}
+
+/// Value references of the twelve inputs and a set of moderate input values.
+fn inputs(seed: f64) -> (Vec<u32>, Vec<f64>) {
+    let vrs: Vec<u32> = (1..=6).map(torque).chain((1..=6).map(|i| vr_of(&format!("drive[{i}].friction")))).collect();
+    let values = (0..12).map(|k| if k < 6 { seed * (0.5 + 0.3 * k as f64) * if k % 2 == 0 { 1.0 } else { -1.0 } } else { -0.01 * seed }).collect();
+    (vrs, values)
+}
+
+/// An instance in StepComplete after `n` steps under `inputs(seed)`.
+fn stepped(name: &str, seed: f64, n: usize) -> Fmu {
+    let f = Fmu::initialized(name);
+    let (vrs, vals) = inputs(seed);
+    assert_eq!(f.set_real(&vrs, &vals), fmi2OK, "{}", f.last());
+    f.run(n, H);
+    f
+}
+
+/// A value the model accepts for a settable Real (changed from its start value).
+fn new_value(v: &Variable) -> f64 {
+    match v.start {
+        Some(Start::Real(s)) => s * 1.01 + 0.001,
+        _ => 0.25,
+    }
+}
+
+fn reals() -> Vec<Variable> {
+    variables().into_iter().filter(|v| v.var_type == VarType::Real).collect()
+}
+
+fn settable_in(v: &Variable, state: State) -> bool {
+    match state {
+        State::Instantiated | State::InitializationMode => v.settable_before_init(),
+        State::StepComplete => v.settable_during_step(),
+        _ => false,
+    }
+}
+
+/// A fresh instance brought to `state` (StepFailed through a diverging torque).
+fn in_state(state: State) -> Fmu {
+    let f = Fmu::new("robot");
+    match state {
+        State::Instantiated => {}
+        State::InitializationMode => {
+            f.setup();
+            f.enter();
+        }
+        State::StepComplete => f.init(),
+        State::StepFailed => {
+            f.init();
+            f.run(3, H);
+            f.set_real(&[torque(2)], &[1e12]);
+            assert_eq!(f.step(f.time(), H), fmi2Discard);
+        }
+        State::Terminated => {
+            f.init();
+            f.run(3, H);
+            assert_eq!(f.terminate(), fmi2OK);
+        }
+        State::Error => {
+            f.init();
+            f.run(3, H);
+            f.set_real(&[vr_of("time")], &[1.0]);
+        }
+        State::Fatal => unreachable!(),
+    }
+    assert_eq!(f.state(), state);
+    f
+}
+
+// ---------------------------------------------------------------------------
+// 1. Every variable: get where allowed, set exactly where the table says
+
+#[test]
+fn every_real_can_be_read_where_allowed_and_is_finite() {
+    let vrs = real_vrs();
+    let f = in_state(State::Instantiated);
+    let (s, _) = f.get_real(&vrs[..1]);
+    f.refused(s, &["fmi2GetReal", "not allowed in state Instantiated"]);
+    for state in [State::InitializationMode, State::StepComplete, State::StepFailed, State::Terminated, State::Error] {
+        let f = in_state(state);
+        for v in reals() {
+            let (s, x) = f.get_real(&[v.value_reference]);
+            assert_eq!(s, fmi2OK, "{} in {state}: {}", v.name, f.last());
+            assert!(x[0].is_finite(), "{} = {} in {state}", v.name, x[0]);
+        }
+        // All at once gives the same values.
+        let (s, all) = f.get_real(&vrs);
+        assert_eq!(s, fmi2OK);
+        let one_by_one: Vec<f64> = vrs.iter().map(|&vr| f.real(vr)).collect();
+        assert_eq!(all, one_by_one);
+        let (s, b) = f.get_boolean(&[vr_of("hardStops.enabled")]);
+        assert_eq!((s, b[0]), (fmi2OK, fmi2True));
+        assert_eq!(f.state(), state, "reading changes no state");
+    }
+}
+
+#[test]
+fn a_real_is_settable_exactly_where_the_table_says() {
+    for state in [State::Instantiated, State::InitializationMode, State::StepComplete] {
+        let f = in_state(state);
+        // Reference values: read in a state that allows it (the Error state
+        // for Instantiated, where reading is not allowed).
+        let reference = in_state(if state == State::Instantiated { State::InitializationMode } else { state }).all_real_bits();
+        let mut snapshot = null_mut();
+        assert_eq!(f.get_state(&mut snapshot), fmi2OK);
+        for v in reals() {
+            let value = new_value(&v);
+            let s = f.set_real(&[v.value_reference], &[value]);
+            if settable_in(&v, state) {
+                assert_eq!(s, fmi2OK, "{} in {state}: {}", v.name, f.last());
+                if state != State::Instantiated {
+                    assert_eq!(f.real(v.value_reference), value, "{} reads back as set", v.name);
+                }
+            } else {
+                f.refused(s, &["fmi2SetReal", &format!("'{}'", v.name), &format!("cannot be set in state {state}")]);
+                assert_eq!(f.state(), State::Error);
+                assert_eq!(f.all_real_bits(), reference, "a refused set of {} changed values", v.name);
+            }
+            // Back to the untouched instance (FMU states are allowed in Error too).
+            assert_eq!(f.set_state(snapshot), fmi2OK, "{}", f.last());
+            assert_eq!(f.state(), state);
+        }
+        f.free_state(&mut snapshot);
+    }
+    // Where fmi2SetReal is not allowed at all.
+    for state in [State::StepFailed, State::Terminated, State::Error] {
+        let f = in_state(state);
+        let before = f.all_real_bits();
+        f.refused(f.set_real(&[torque(1)], &[1.0]), &["fmi2SetReal", &format!("not allowed in state {state}")]);
+        assert_eq!(f.all_real_bits(), before);
+    }
+}
+
+#[test]
+fn hard_stops_flag_is_a_fixed_boolean_parameter() {
+    let hs = vr_of("hardStops.enabled");
+    let f = in_state(State::InitializationMode);
+    assert_eq!(f.set_boolean(&[hs], &[fmi2False]), fmi2OK);
+    assert_eq!(f.get_boolean(&[hs]), (fmi2OK, vec![fmi2False]));
+    assert_eq!(f.exit(), fmi2OK);
+    let before = f.all_real_bits();
+    f.refused(f.set_boolean(&[hs], &[fmi2True]), &["fmi2SetBoolean", "'hardStops.enabled'", "cannot be set in state StepComplete"]);
+    assert_eq!(f.get_boolean(&[hs]), (fmi2OK, vec![fmi2False]));
+    assert_eq!(f.all_real_bits(), before);
+    // A Real access to the Boolean is a type error naming it.
+    f.refused(f.get_real(&[hs]).0, &["'hardStops.enabled'", "Boolean"]);
+}
+
+#[test]
+fn recovery_after_a_refused_set_by_reset() {
+    let f = stepped("robot", 1.0, 5);
+    f.refused(f.set_real(&[vr_of("link[2].mass")], &[30.0]), &["'link[2].mass'"]);
+    assert_eq!(f.state(), State::Error);
+    assert_eq!(f.step(f.time(), H), fmi2Error, "no stepping in Error");
+    assert_eq!(f.reset(), fmi2OK);
+    assert_eq!(f.state(), State::Instantiated);
+    f.init();
+    let (vrs, vals) = inputs(1.0);
+    f.set_real(&vrs, &vals);
+    assert_eq!(f.run(20, H), stepped("fresh", 1.0, 0).run(20, H), "a reset instance reruns bit-identically");
+}
+
+// ---------------------------------------------------------------------------
+// 2. Undo of a multi-value set refused at the k-th value
+
+#[test]
+fn refused_multi_value_set_in_step_complete_restores_everything() {
+    let f = stepped("robot", 1.0, 10);
+    let before = f.all_real_bits();
+    let model = f.model().clone();
+    let mut s = null_mut();
+    f.get_state(&mut s);
+    let continued = f.run(30, H);
+    f.set_state(s);
+
+    f.refused(f.set_real(&[torque(1), torque(2)], &[5.0, f64::NAN]), &["drive[2].torque", "NaN"]);
+    assert_eq!(f.all_real_bits(), before);
+    assert!(f.model() == &model, "the model is exactly as before");
+
+    // The same variable twice before the refused value: undone in reverse order.
+    assert_eq!(f.set_state(s), fmi2OK);
+    f.refused(f.set_real(&[torque(1), torque(1), torque(3)], &[5.0, 7.0, f64::NEG_INFINITY]), &["drive[3].torque", "-inf"]);
+    assert_eq!(f.all_real_bits(), before);
+    assert!(f.model() == &model);
+
+    // Recovery: restore the state from before (allowed in Error) and continue.
+    assert_eq!(f.set_state(s), fmi2OK);
+    assert_eq!(f.run(30, H), continued);
+    f.free_state(&mut s);
+}
+
+#[test]
+fn refused_multi_value_set_before_initialization_restores_everything() {
+    let prepare = |f: &Fmu| {
+        let vrs = [vr_of("joint[3].angle"), vr_of("joint[2].speed"), vr_of("link[2].mass"), vr_of("payload.mass"), torque(4)];
+        assert_eq!(f.set_real(&vrs, &[0.1 + 1e-17, -0.3, 27.0, 6.0, 1.5]), fmi2OK, "{}", f.last());
+    };
+    for state in [State::Instantiated, State::InitializationMode] {
+        let f = in_state(state);
+        prepare(&f);
+        let model = f.model().clone();
+        let mut saved = null_mut();
+        assert_eq!(f.get_state(&mut saved), fmi2OK);
+        let reference = in_state(State::InitializationMode);
+        prepare(&reference);
+        let before = reference.all_real_bits();
+
+        let s = f.set_real(&[vr_of("link[2].mass"), vr_of("drive[3].ratio")], &[30.0, -1.0]);
+        f.refused(s, &["fmi2SetReal", "drive[3].ratio", "-1", "minimum"]);
+        assert!(f.model() == &model, "the model is exactly as before in {state}");
+        assert_eq!(f.all_real_bits(), before, "every Real as before in {state}");
+
+        // Every settable Real changed at once, the last one refused (from the
+        // state before, restored out of Error).
+        assert_eq!(f.set_state(saved), fmi2OK);
+        let settable: Vec<Variable> = reals().into_iter().filter(|v| v.settable_before_init()).collect();
+        let vrs: Vec<u32> = settable.iter().map(|v| v.value_reference).collect();
+        let mut values: Vec<f64> = settable.iter().map(new_value).collect();
+        *values.last_mut().unwrap() = f64::INFINITY;
+        assert!(vrs.len() > 150, "{} settable Reals", vrs.len());
+        f.refused(f.set_real(&vrs, &values), &["inf", &settable.last().unwrap().name]);
+        assert!(f.model() == &model);
+        assert_eq!(f.all_real_bits(), before);
+
+        // Recovery from Error: the FMU state saved after `prepare` (allowed in
+        // Error) initializes and runs like the reference.
+        assert_eq!(f.set_state(saved), fmi2OK, "{}", f.last());
+        assert_eq!(f.state(), state);
+        f.free_state(&mut saved);
+        for g in [&f, &reference] {
+            if g.state() == State::Instantiated {
+                g.setup();
+                g.enter();
+            }
+            assert_eq!(g.exit(), fmi2OK, "{}", g.last());
+        }
+        assert_eq!(f.run(20, H), reference.run(20, H));
+    }
+}
+
+// ---------------------------------------------------------------------------
+// 3. Physical-input errors
+
+#[test]
+fn non_finite_inputs_are_refused_by_name_and_value_and_the_old_value_kept() {
+    let f = stepped("robot", 1.0, 5);
+    let mut s = null_mut();
+    f.get_state(&mut s);
+    for i in 1..=6 {
+        for kind in ["torque", "friction"] {
+            let name = format!("drive[{i}].{kind}");
+            let vr = vr_of(&name);
+            let old = f.real(vr);
+            let before = f.all_real_bits();
+            for (bad, text) in [(f64::NAN, "NaN"), (f64::INFINITY, "inf"), (f64::NEG_INFINITY, "-inf")] {
+                f.refused(f.set_real(&[vr], &[bad]), &["fmi2SetReal", &format!("{name} = {text}"), "not finite"]);
+                assert_eq!(f.real(vr).to_bits(), old.to_bits(), "{name} keeps its value");
+                assert_eq!(f.all_real_bits(), before);
+                assert_eq!(f.set_state(s), fmi2OK);
+            }
+        }
+    }
+    f.free_state(&mut s);
+}
+
+#[test]
+fn a_diverging_torque_is_discarded_and_the_saved_state_continues_bit_identically() {
+    let never = stepped("never", 1.0, 10);
+    let expected = never.run(40, H);
+
+    let f = stepped("robot", 1.0, 10);
+    let t0 = f.time();
+    let mut s = null_mut();
+    assert_eq!(f.get_state(&mut s), fmi2OK);
+    let kinematics: Vec<u32> = (1..=6).flat_map(|i| [vr_of(&format!("joint[{i}].angle")), vr_of(&format!("joint[{i}].speed"))]).collect();
+    let (_, before) = f.get_real(&kinematics);
+
+    assert_eq!(f.set_real(&[torque(2)], &[1e12]), fmi2OK);
+    assert_eq!(f.step(t0, H), fmi2Discard);
+    assert_eq!(f.state(), State::StepFailed);
+    let last = f.messages().last().cloned().unwrap();
+    assert_eq!((last.status, last.category.as_str()), (fmi2Discard, "logStatusDiscard"));
+    assert!(last.text.contains("fmi2DoStep") && last.text.contains("diverged"), "{}", last.text);
+    assert_eq!(f.real_status(fmi2LastSuccessfulTime), (fmi2OK, t0));
+    assert_eq!(f.time(), t0, "the model stays at the start of the step");
+    assert_eq!(f.get_real(&kinematics), (fmi2OK, before), "the state from before the step");
+    assert_eq!(f.step(t0, H), fmi2Error, "no stepping in StepFailed");
+
+    assert_eq!(f.set_state(s), fmi2OK);
+    assert_eq!(f.state(), State::StepComplete);
+    assert_eq!(f.real(torque(2)), inputs(1.0).1[1], "the saved input is back");
+    assert_eq!(f.real_status(fmi2LastSuccessfulTime), (fmi2OK, t0));
+    assert_eq!(f.run(40, H), expected);
+    f.free_state(&mut s);
+}
+
+// ---------------------------------------------------------------------------
+// 4. Parameter sets refused at the end of initialization
+
+#[test]
+fn exit_initialization_refuses_invalid_parameter_sets_and_reset_recovers() {
+    // (parameters to set, what the refusal names)
+    type Case<'a> = (&'a [(&'a str, f64)], &'a [&'a str]);
+    let cases: [Case; 4] = [
+        (&[("link[4].inertia.zz", 10.0)], &["link[4].inertia violates the triangle inequality", "zz = 10"]),
+        (&[("joint[2].lowerLimit", 3.0)], &["joint[2].lowerLimit = 3 must be below joint[2].upperLimit"]),
+        (&[("joint[5].upperLimit", 0.0), ("joint[5].lowerLimit", 0.0)], &["joint[5].lowerLimit = 0 must be below"]),
+        (
+            &[("drive[6].rotorInertia", 0.0), ("link[6].mass", 0.0), ("link[6].inertia.xx", 0.0), ("link[6].inertia.yy", 0.0), ("link[6].inertia.zz", 0.0)],
+            &["inertia matrix is not positive definite"],
+        ),
+    ];
+    let expected = stepped("fresh", 1.0, 0).run(10, H);
+    let f = Fmu::new("robot");
+    for (sets, needles) in cases {
+        assert_eq!(f.setup(), fmi2OK);
+        for (name, value) in sets {
+            assert_eq!(f.set_real(&[vr_of(name)], &[*value]), fmi2OK, "{name}: {}", f.last());
+        }
+        assert_eq!(f.enter(), fmi2OK);
+        let mut all = vec!["fmi2ExitInitializationMode"];
+        all.extend_from_slice(needles);
+        f.refused(f.exit(), &all);
+        assert_eq!(f.state(), State::Error);
+        assert_eq!(f.step(0.0, H), fmi2Error);
+        assert_eq!(f.reset(), fmi2OK);
+        assert_eq!(f.state(), State::Instantiated);
+    }
+    // Still usable, with the defaults back.
+    f.init();
+    let (vrs, vals) = inputs(1.0);
+    f.set_real(&vrs, &vals);
+    assert_eq!(f.run(10, H), expected);
+}
+
+// ---------------------------------------------------------------------------
+// 5. Serialized FMU states across instances
+
+#[test]
+fn a_serialized_state_continues_bit_identically_in_a_fresh_instance() {
+    let a = stepped("a", 0.8, 30);
+    let bytes = a.serialized_state();
+    let continued = a.run(100, H);
+
+    let b = Fmu::new("b");
+    b.restore_serialized(&bytes);
+    assert_eq!(b.state(), State::StepComplete);
+    assert_eq!(b.serialized_state(), bytes, "re-serializing gives the same bytes");
+    assert_eq!(b.run(100, H), continued);
+}
+
+#[test]
+fn a_state_serialized_before_initialization_restores_after_instantiate() {
+    let prepare = |f: &Fmu| {
+        let vrs = [vr_of("joint[2].angle"), vr_of("joint[3].angle"), vr_of("joint[5].speed"), vr_of("payload.mass"), vr_of("solver.step"), torque(1)];
+        assert_eq!(f.set_real(&vrs, &[0.3, -0.2, 0.5, 6.0, 5e-4, 2.0]), fmi2OK, "{}", f.last());
+        assert_eq!(f.set_boolean(&[vr_of("hardStops.enabled")], &[fmi2False]), fmi2OK);
+    };
+    let a = Fmu::new("a");
+    prepare(&a);
+    let bytes = a.serialized_state();
+    a.init();
+    let expected = a.run(50, H);
+
+    let b = Fmu::new("b");
+    b.restore_serialized(&bytes);
+    assert_eq!(b.state(), State::Instantiated);
+    b.init();
+    assert_eq!(b.get_boolean(&[vr_of("hardStops.enabled")]), (fmi2OK, vec![fmi2False]));
+    assert_eq!(b.real(vr_of("payload.mass")), 6.0);
+    assert_eq!(b.run(50, H), expected);
+}
+
+// ---------------------------------------------------------------------------
+// 7. Many instances on several threads
+
+#[test]
+fn eight_instances_on_four_threads_match_a_sequential_run() {
+    const N: usize = 8;
+    const STEPS: usize = 150;
+    let run_one = |f: &Fmu, k: usize| {
+        let (vrs, vals) = inputs(0.5 + 0.25 * k as f64);
+        assert_eq!(f.set_real(&vrs, &vals), fmi2OK);
+        f.run(STEPS, H)
+    };
+    let sequential: Vec<_> = (0..N).map(|k| run_one(&Fmu::initialized(&format!("seq{k}")), k)).collect();
+
+    // Two instances per thread, each thread owning its pair.
+    let mut pairs: Vec<Vec<Fmu>> = Vec::new();
+    for k in 0..N {
+        if k % 2 == 0 {
+            pairs.push(Vec::new());
+        }
+        pairs.last_mut().unwrap().push(Fmu::initialized(&format!("par{k}")));
+    }
+    let barrier = std::sync::Barrier::new(pairs.len());
+    let parallel: Vec<_> = std::thread::scope(|scope| {
+        let handles: Vec<_> = pairs
+            .into_iter()
+            .enumerate()
+            .map(|(t, pair)| {
+                let barrier = &barrier;
+                scope.spawn(move || {
+                    for (j, f) in pair.iter().enumerate() {
+                        let (vrs, vals) = inputs(0.5 + 0.25 * (2 * t + j) as f64);
+                        assert_eq!(f.set_real(&vrs, &vals), fmi2OK);
+                    }
+                    barrier.wait();
+                    // Interleave the two instances of this thread step by step.
+                    let mut out = vec![Vec::new(); pair.len()];
+                    for _ in 0..STEPS {
+                        for (j, f) in pair.iter().enumerate() {
+                            out[j].extend(f.run(1, H));
+                        }
+                    }
+                    out
+                })
+            })
+            .collect();
+        handles.into_iter().flat_map(|h| h.join().unwrap()).collect()
+    });
+    assert_eq!(parallel, sequential);
+}
+
+// ---------------------------------------------------------------------------
+// The exported symbols are the robot's
+
+#[test]
+fn the_exported_symbols_run_the_robot() {
+    use fanuc_am100ib as lib;
+    let expected = stepped("api", 1.0, 0).run(5, H);
+    let f = Fmu::new("exported");
+    let (vrs, vals) = inputs(1.0);
+    let all = real_vrs();
+    let mut got = Vec::new();
+    unsafe {
+        assert_eq!(lib::fmi2SetupExperiment(f.c, fmi2False, 0.0, 0.0, fmi2False, 0.0), fmi2OK);
+        assert_eq!(lib::fmi2EnterInitializationMode(f.c), fmi2OK);
+        assert_eq!(lib::fmi2ExitInitializationMode(f.c), fmi2OK);
+        assert_eq!(lib::fmi2SetReal(f.c, vrs.as_ptr(), vrs.len(), vals.as_ptr()), fmi2OK);
+        for _ in 0..5 {
+            assert_eq!(lib::fmi2DoStep(f.c, f.time(), H, fmi2True), fmi2OK);
+            let mut out = vec![0.0; all.len()];
+            assert_eq!(lib::fmi2GetReal(f.c, all.as_ptr(), all.len(), out.as_mut_ptr()), fmi2OK);
+            got.push(out.iter().map(|x| x.to_bits()).collect::<Vec<_>>());
+        }
+    }
+    assert_eq!(got, expected);
+    let _: &R = f.model();
+}

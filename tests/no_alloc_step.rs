@@ -9,23 +9,22 @@ mod robot_harness;
 
 use std::alloc::{GlobalAlloc, Layout, System};
 use std::cell::Cell;
-use std::sync::atomic::{AtomicUsize, Ordering};
 
 use fanuc_am100ib::fmi2::types::fmi2Status::fmi2OK;
 use robot_harness::{real_vrs, vr_of, Fmu};
 
 struct Counting;
 
-static ALLOCATIONS: AtomicUsize = AtomicUsize::new(0);
-
 thread_local! {
-    // Const-initialized and without destructor: reading it never allocates.
+    // Per thread, so that tests running in parallel do not count each other's
+    // allocations. Const-initialized and without destructor: using them never allocates.
     static COUNTING: Cell<bool> = const { Cell::new(false) };
+    static ALLOCATIONS: Cell<usize> = const { Cell::new(0) };
 }
 
 fn count() {
     if COUNTING.with(Cell::get) {
-        ALLOCATIONS.fetch_add(1, Ordering::Relaxed);
+        ALLOCATIONS.with(|n| n.set(n.get() + 1));
     }
 }
 
@@ -52,11 +51,11 @@ static GLOBAL: Counting = Counting;
 
 /// Allocations made by this thread while `f` runs.
 fn allocations_in(f: impl FnOnce()) -> usize {
-    let before = ALLOCATIONS.load(Ordering::Relaxed);
+    let before = ALLOCATIONS.with(Cell::get);
     COUNTING.with(|c| c.set(true));
     f();
     COUNTING.with(|c| c.set(false));
-    ALLOCATIONS.load(Ordering::Relaxed) - before
+    ALLOCATIONS.with(Cell::get) - before
 }
 
 #[test]
@@ -96,4 +95,27 @@ fn set_inputs_step_get_outputs_allocates_nothing() {
     assert!((fmu.time() - 0.01 * STEPS as f64).abs() < 1e-9);
     assert!(out.iter().all(|x| x.is_finite()));
     assert_eq!(n, 0, "{n} heap allocations in {STEPS} set/step/get rounds");
+}
+
+#[test]
+fn saving_into_an_existing_fmu_state_and_restoring_allocates_nothing() {
+    let fmu = Fmu::initialized("no-alloc-state");
+    let torque = [vr_of("drive[2].torque")];
+    let mut state = std::ptr::null_mut();
+    assert_eq!(fmu.get_state(&mut state), fmi2OK);
+    let mut status = Vec::with_capacity(1000);
+    let n = allocations_in(|| {
+        for k in 0..100 {
+            // A master that keeps one rollback point and retries every step once.
+            status.push(fmu.get_state(&mut state));
+            status.push(fmu.set_real(&torque, &[k as f64 * 0.01]));
+            status.push(fmu.step(fmu.time(), 0.01));
+            status.push(fmu.set_state(state));
+            status.push(fmu.step(fmu.time(), 0.01));
+        }
+    });
+    assert!(status.iter().all(|s| *s == fmi2OK), "{}", fmu.last());
+    assert!((fmu.time() - 1.0).abs() < 1e-9);
+    assert_eq!(fmu.free_state(&mut state), fmi2OK);
+    assert_eq!(n, 0, "{n} heap allocations with fmi2GetFMUstate into an existing state and fmi2SetFMUstate");
 }

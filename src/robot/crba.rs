@@ -8,6 +8,7 @@
 //! turned about coordinate axes in closed form: this halves the cost of the algorithm
 //! against 3x3 matrix products (profiled with callgrind, `examples/profile_dynamics.rs`).
 
+use super::joints::JOINT_AXES;
 use super::dynamics::{DynamicModel, JointRotations};
 use super::joints::{Axis, AxisRotation};
 use super::{Mat3, Mat6, Vec3, N_JOINTS};
@@ -113,8 +114,8 @@ pub fn mass_matrix(model: &DynamicModel, rot: &JointRotations) -> Mat6 {
     }
     let mut m = Mat6::zeros();
     for j in 0..N_JOINTS {
-        let (k, sign) = (model.axes[j].index(), model.axes[j].sign);
-        let axis = model.axes[j].unit_vector();
+        let (k, sign) = (JOINT_AXES[j].index(), JOINT_AXES[j].sign);
+        let axis = JOINT_AXES[j].unit_vector();
         let c = &composite[j];
         let mut f = axis.cross(&c.first_moment);
         let mut n = c.inertia.column(k) * sign;
@@ -123,7 +124,7 @@ pub fn mass_matrix(model: &DynamicModel, rot: &JointRotations) -> Mat6 {
             let r = &rot.0[i + 1];
             f = r.apply(&f);
             n = r.apply(&n) + model.offsets[i + 1].cross(&f);
-            let value = model.axes[i].sign * n[model.axes[i].index()];
+            let value = JOINT_AXES[i].sign * n[JOINT_AXES[i].index()];
             m[(i, j)] = value;
             m[(j, i)] = value;
         }

@@ -5,7 +5,7 @@
 //! link's inertia is shifted to its frame origin, and the rotor inertias are reflected
 //! through the gears (`N^2 Jm`, the "armature" of Pinocchio and MuJoCo).
 
-use super::joints::{AxisRotation, JointAxis, JOINT_AXES};
+use super::joints::{AxisRotation, JOINT_AXES};
 use super::kinematics::FLANGE_ROTATION;
 use super::params::{Inertial, RobotParams};
 use super::{Mat3, Vec3, Vec6, N_JOINTS};
@@ -41,12 +41,13 @@ impl Body {
     }
 }
 
-/// Everything the rigid-body algorithms need, in link frames.
+/// Everything the rigid-body algorithms need, in link frames. The joint axes are the
+/// constant [`JOINT_AXES`]: being known at compile time, they let the compiler resolve
+/// each joint's rotation to its two-component form in the unrolled loops.
 #[derive(Debug, Clone, PartialEq)]
 pub struct DynamicModel {
     /// Origin of joint i in the frame of link i-1.
     pub offsets: [Vec3; N_JOINTS],
-    pub axes: [JointAxis; N_JOINTS],
     /// Link 6 includes the payload.
     pub bodies: [Body; N_JOINTS],
     /// Reflected rotor inertia `N^2 Jm` on each physical joint (kg.m2).
@@ -68,7 +69,6 @@ impl DynamicModel {
         bodies[N_JOINTS - 1] = bodies[N_JOINTS - 1].merged(&payload);
         DynamicModel {
             offsets: params.joint_origins,
-            axes: JOINT_AXES,
             bodies,
             armature: Vec6::from_fn(|i, _| {
                 let d = &params.drives[i];
@@ -81,6 +81,6 @@ impl DynamicModel {
     /// Joint rotations for physical angles `theta` (rad).
     #[inline]
     pub fn rotations(&self, theta: &Vec6) -> JointRotations {
-        JointRotations(std::array::from_fn(|i| self.axes[i].axis_rotation(theta[i])))
+        JointRotations(std::array::from_fn(|i| JOINT_AXES[i].axis_rotation(theta[i])))
     }
 }

@@ -8,6 +8,7 @@
 //! Joint axes are coordinate axes of the link frames, so "axis times rate" is one
 //! component and the joint rotations are [`AxisRotation`](super::joints::AxisRotation)s.
 
+use super::joints::JOINT_AXES;
 use super::dynamics::{DynamicModel, JointRotations};
 use super::{Vec3, Vec6, N_JOINTS};
 
@@ -23,8 +24,8 @@ pub fn rnea(model: &DynamicModel, rot: &JointRotations, qd: &Vec6, qdd: &Vec6, g
     for i in 0..N_JOINTS {
         let r = &rot.0[i];
         let p = &model.offsets[i];
-        let k = model.axes[i].index();
-        let s = model.axes[i].sign;
+        let k = JOINT_AXES[i].index();
+        let s = JOINT_AXES[i].sign;
         // Acceleration of this link's origin, in its own frame.
         vd = r.apply_inverse(&(vd + wd.cross(p) + w.cross(&w.cross(p))));
         let w_parent = r.apply_inverse(&w);
@@ -48,7 +49,7 @@ pub fn rnea(model: &DynamicModel, rot: &JointRotations, qd: &Vec6, qdd: &Vec6, g
             force[i] += f_child;
             moment[i] += n_child;
         }
-        tau[i] = model.axes[i].sign * moment[i][model.axes[i].index()];
+        tau[i] = JOINT_AXES[i].sign * moment[i][JOINT_AXES[i].index()];
     }
     tau
 }

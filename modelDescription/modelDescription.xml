@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="Fanuc AM100iB" guid="{e290270f-68f0-ffd2-38b4-07df88d4055b}" description="Fanuc AM100iB (ARC Mate 100iB) six-axis arc-welding robot: rigid-body dynamics with gear, rotor inertia and friction per axis; driving and friction torques on the motor shafts in; joint and motor kinematics, member and motor loading torques, TCP pose and energies out." generationTool="fanuc_am100ib 0.1.0 (Rust)" variableNamingConvention="structured">
+<fmiModelDescription fmiVersion="2.0" modelName="Fanuc AM100iB" guid="{ed714e98-3b72-e4bb-fb87-f262b4c73aed}" description="Fanuc AM100iB (ARC Mate 100iB) six-axis arc-welding robot: rigid-body dynamics with gear, rotor inertia and friction per axis; driving and friction torques on the motor shafts in; joint and motor kinematics, member and motor loading torques, TCP pose and energies out." generationTool="fanuc_am100ib 0.1.0 (Rust)" variableNamingConvention="structured">
   <CoSimulation modelIdentifier="FanucAM100iB" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="false" maxOutputDerivativeOrder="0" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
   <UnitDefinitions>
     <Unit name="J">
@@ -550,7 +550,7 @@
       <Real unit="kg.m2" start="0"/>
     </ScalarVariable>
     <ScalarVariable name="drive[1].ratio" valueReference="1088" description="gear ratio of axis 1: motor speed / joint speed (the paper's mechanical advantage) [default: estimate: max joint speed and a ~4000 rpm servo (AM100iB.md)]" causality="parameter" variability="fixed">
-      <Real start="160" min="0"/>
+      <Real start="160" min="1"/>
     </ScalarVariable>
     <ScalarVariable name="drive[1].rotorInertia" valueReference="1089" description="rotor inertia of motor 1 on its shaft; the joint sees ratio^2 times it [default: estimate: AM100iB.md (FANUC alpha-iS class servos)]" causality="parameter" variability="fixed">
       <Real unit="kg.m2" start="0.001" min="0"/>
@@ -562,10 +562,10 @@
       <Real unit="N.m" start="0.3" min="0"/>
     </ScalarVariable>
     <ScalarVariable name="drive[1].coulombSpeed" valueReference="1092" description="motor speed at which motor 1's Coulomb friction reaches tanh(1) = 76 % of its value [default: choice: 10 rad/s (~95 rpm, 2 % of top speed) keeps the friction smooth enough for the default step]" causality="parameter" variability="fixed">
-      <Real unit="rad/s" displayUnit="deg/s" start="10" min="0"/>
+      <Real unit="rad/s" displayUnit="deg/s" start="10" min="0.000001"/>
     </ScalarVariable>
     <ScalarVariable name="drive[2].ratio" valueReference="1093" description="gear ratio of axis 2: motor speed / joint speed (the paper's mechanical advantage) [default: estimate: max joint speed and a ~4000 rpm servo (AM100iB.md)]" causality="parameter" variability="fixed">
-      <Real start="150" min="0"/>
+      <Real start="150" min="1"/>
     </ScalarVariable>
     <ScalarVariable name="drive[2].rotorInertia" valueReference="1094" description="rotor inertia of motor 2 on its shaft; the joint sees ratio^2 times it [default: estimate: AM100iB.md (FANUC alpha-iS class servos)]" causality="parameter" variability="fixed">
       <Real unit="kg.m2" start="0.001" min="0"/>
@@ -577,10 +577,10 @@
       <Real unit="N.m" start="0.3" min="0"/>
     </ScalarVariable>
     <ScalarVariable name="drive[2].coulombSpeed" valueReference="1097" description="motor speed at which motor 2's Coulomb friction reaches tanh(1) = 76 % of its value [default: choice: 10 rad/s (~95 rpm, 2 % of top speed) keeps the friction smooth enough for the default step]" causality="parameter" variability="fixed">
-      <Real unit="rad/s" displayUnit="deg/s" start="10" min="0"/>
+      <Real unit="rad/s" displayUnit="deg/s" start="10" min="0.000001"/>
     </ScalarVariable>
     <ScalarVariable name="drive[3].ratio" valueReference="1098" description="gear ratio of axis 3: motor speed / joint speed (the paper's mechanical advantage) [default: estimate: max joint speed and a ~4000 rpm servo (AM100iB.md)]" causality="parameter" variability="fixed">
-      <Real start="140" min="0"/>
+      <Real start="140" min="1"/>
     </ScalarVariable>
     <ScalarVariable name="drive[3].rotorInertia" valueReference="1099" description="rotor inertia of motor 3 on its shaft; the joint sees ratio^2 times it [default: estimate: AM100iB.md (FANUC alpha-iS class servos)]" causality="parameter" variability="fixed">
       <Real unit="kg.m2" start="0.001" min="0"/>
@@ -592,10 +592,10 @@
       <Real unit="N.m" start="0.3" min="0"/>
     </ScalarVariable>
     <ScalarVariable name="drive[3].coulombSpeed" valueReference="1102" description="motor speed at which motor 3's Coulomb friction reaches tanh(1) = 76 % of its value [default: choice: 10 rad/s (~95 rpm, 2 % of top speed) keeps the friction smooth enough for the default step]" causality="parameter" variability="fixed">
-      <Real unit="rad/s" displayUnit="deg/s" start="10" min="0"/>
+      <Real unit="rad/s" displayUnit="deg/s" start="10" min="0.000001"/>
     </ScalarVariable>
     <ScalarVariable name="drive[4].ratio" valueReference="1103" description="gear ratio of axis 4: motor speed / joint speed (the paper's mechanical advantage) [default: estimate: max joint speed and a ~4000 rpm servo (AM100iB.md)]" causality="parameter" variability="fixed">
-      <Real start="60" min="0"/>
+      <Real start="60" min="1"/>
     </ScalarVariable>
     <ScalarVariable name="drive[4].rotorInertia" valueReference="1104" description="rotor inertia of motor 4 on its shaft; the joint sees ratio^2 times it [default: estimate: AM100iB.md (FANUC alpha-iS class servos)]" causality="parameter" variability="fixed">
       <Real unit="kg.m2" start="0.00015" min="0"/>
@@ -607,10 +607,10 @@
       <Real unit="N.m" start="0.06" min="0"/>
     </ScalarVariable>
     <ScalarVariable name="drive[4].coulombSpeed" valueReference="1107" description="motor speed at which motor 4's Coulomb friction reaches tanh(1) = 76 % of its value [default: choice: 10 rad/s (~95 rpm, 2 % of top speed) keeps the friction smooth enough for the default step]" causality="parameter" variability="fixed">
-      <Real unit="rad/s" displayUnit="deg/s" start="10" min="0"/>
+      <Real unit="rad/s" displayUnit="deg/s" start="10" min="0.000001"/>
     </ScalarVariable>
     <ScalarVariable name="drive[5].ratio" valueReference="1108" description="gear ratio of axis 5: motor speed / joint speed (the paper's mechanical advantage) [default: estimate: max joint speed and a ~4000 rpm servo (AM100iB.md)]" causality="parameter" variability="fixed">
-      <Real start="60" min="0"/>
+      <Real start="60" min="1"/>
     </ScalarVariable>
     <ScalarVariable name="drive[5].rotorInertia" valueReference="1109" description="rotor inertia of motor 5 on its shaft; the joint sees ratio^2 times it [default: estimate: AM100iB.md (FANUC alpha-iS class servos)]" causality="parameter" variability="fixed">
       <Real unit="kg.m2" start="0.00015" min="0"/>
@@ -622,10 +622,10 @@
       <Real unit="N.m" start="0.06" min="0"/>
     </ScalarVariable>
     <ScalarVariable name="drive[5].coulombSpeed" valueReference="1112" description="motor speed at which motor 5's Coulomb friction reaches tanh(1) = 76 % of its value [default: choice: 10 rad/s (~95 rpm, 2 % of top speed) keeps the friction smooth enough for the default step]" causality="parameter" variability="fixed">
-      <Real unit="rad/s" displayUnit="deg/s" start="10" min="0"/>
+      <Real unit="rad/s" displayUnit="deg/s" start="10" min="0.000001"/>
     </ScalarVariable>
     <ScalarVariable name="drive[6].ratio" valueReference="1113" description="gear ratio of axis 6: motor speed / joint speed (the paper's mechanical advantage) [default: estimate: max joint speed and a ~4000 rpm servo (AM100iB.md)]" causality="parameter" variability="fixed">
-      <Real start="46" min="0"/>
+      <Real start="46" min="1"/>
     </ScalarVariable>
     <ScalarVariable name="drive[6].rotorInertia" valueReference="1114" description="rotor inertia of motor 6 on its shaft; the joint sees ratio^2 times it [default: estimate: AM100iB.md (FANUC alpha-iS class servos)]" causality="parameter" variability="fixed">
       <Real unit="kg.m2" start="0.00015" min="0"/>
@@ -637,7 +637,7 @@
       <Real unit="N.m" start="0.06" min="0"/>
     </ScalarVariable>
     <ScalarVariable name="drive[6].coulombSpeed" valueReference="1117" description="motor speed at which motor 6's Coulomb friction reaches tanh(1) = 76 % of its value [default: choice: 10 rad/s (~95 rpm, 2 % of top speed) keeps the friction smooth enough for the default step]" causality="parameter" variability="fixed">
-      <Real unit="rad/s" displayUnit="deg/s" start="10" min="0"/>
+      <Real unit="rad/s" displayUnit="deg/s" start="10" min="0.000001"/>
     </ScalarVariable>
     <ScalarVariable name="joint[1].lowerLimit" valueReference="1118" description="lower limit of J1; the hard stop acts below it [default: FANUC maintenance manual B-81545EN/01 (via AM100iB.md)]" causality="parameter" variability="fixed">
       <Real unit="rad" displayUnit="deg" start="-2.9670597283903604"/>
@@ -757,7 +757,7 @@
       <Real unit="rad" displayUnit="deg" start="0"/>
     </ScalarVariable>
     <ScalarVariable name="solver.step" valueReference="2000" description="internal RK4 step; each communication step ends exactly on its end time with a shorter last substep" causality="parameter" variability="fixed">
-      <Real unit="s" start="0.001" min="0"/>
+      <Real unit="s" start="0.001" min="0.0000001" max="0.1"/>
     </ScalarVariable>
     <ScalarVariable name="hardStops.enabled" valueReference="2001" description="hard stops (stiff spring-dampers) past the joint limits on or off" causality="parameter" variability="fixed">
       <Boolean start="true"/>

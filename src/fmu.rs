@@ -29,6 +29,10 @@ use crate::variables::{BaseUnit, Causality, DisplayUnit, Initial, Start, Unit, V
 
 /// Default internal integration step (s); see the accuracy tests in `tests/integration.rs`.
 pub const DEFAULT_SOLVER_STEP: f64 = 1.0e-3;
+/// Bounds of `solver.step` (s): below 1e-7 s a communication step of 1 s would take
+/// 10^7 substeps; above 0.1 s RK4 is unstable against the default hard stops (15 Hz).
+pub const MIN_SOLVER_STEP: f64 = 1.0e-7;
+pub const MAX_SOLVER_STEP: f64 = 0.1;
 
 const VR_TIME: u32 = 0;
 const VR_DRIVE_TORQUE: u32 = 100;
@@ -358,11 +362,12 @@ kinematics, member and motor loading torques, TCP pose and energies out.";
                 format!("{} [default: {}]", spec.description, spec.source),
                 Some(defaults.get(spec.id)),
             );
-            var.min = spec.min.map(|_| 0.0);
+            var.min = spec.min;
             v.push(var);
         }
         let mut step = real("solver.step".into(), VR_SOLVER_STEP, Parameter, Fixed, None, Some(U_TIME), "internal RK4 step; each communication step ends exactly on its end time with a shorter last substep".into(), Some(DEFAULT_SOLVER_STEP));
-        step.min = Some(0.0);
+        step.min = Some(MIN_SOLVER_STEP);
+        step.max = Some(MAX_SOLVER_STEP);
         v.push(step);
         v.push(Variable {
             name: "hardStops.enabled".into(),
@@ -436,8 +441,10 @@ kinematics, member and motor loading torques, TCP pose and energies out.";
             Var::DriveTorque(i) => self.inputs.drive_torque[i] = value,
             Var::DriveFriction(i) => self.inputs.friction_torque[i] = value,
             Var::SolverStep => {
-                if !(value > 0.0 && value <= 1.0) {
-                    return Err(ModelError(format!("solver.step = {value} s refused: must be in (0, 1] s")));
+                if !(MIN_SOLVER_STEP..=MAX_SOLVER_STEP).contains(&value) {
+                    return Err(ModelError(format!(
+                        "solver.step = {value} s refused: must be in [{MIN_SOLVER_STEP}, {MAX_SOLVER_STEP}] s; the previous value is kept"
+                    )));
                 }
                 self.solver_step = value;
             }
@@ -452,7 +459,11 @@ kinematics, member and motor loading torques, TCP pose and energies out.";
                 }
             }
         }
-        self.refresh_outputs();
+        // After initialization only inputs can be set, and the FMI layer calls
+        // `inputs_changed` once after the whole set; before, every start value counts.
+        if !self.initialized {
+            self.refresh_outputs();
+        }
         Ok(())
     }
 

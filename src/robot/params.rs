@@ -277,7 +277,7 @@ pub struct ParamSpec {
     pub description: String,
     /// Where the default comes from, or how it was estimated.
     pub source: &'static str,
-    /// Smallest allowed value (inclusive).
+    /// Smallest allowed value (inclusive), declared as the FMI `min` too.
     pub min: Option<f64>,
 }
 
@@ -300,6 +300,11 @@ const SRC_STOP: &str = "choice: 15 Hz, damping ratio 0.7 against the reflected r
 const SRC_GRAVITY: &str = "standard gravity, floor mounting";
 const SRC_PAYLOAD: &str = "default: no payload (the paper's tests are at the bare flange)";
 const SRC_TOOL: &str = "default: TCP at the flange centre, as in the paper's tests";
+
+/// Gear ratios below 1 would be speed increasers, not the reducers of a robot axis.
+pub const MIN_RATIO: f64 = 1.0;
+/// Below 1e-6 rad/s the smoothed Coulomb friction is a step for any practical solver step.
+pub const MIN_COULOMB_SPEED: f64 = 1e-6;
 
 const AXES: [&str; 3] = ["x", "y", "z"];
 const LINK_NAMES: [&str; N_JOINTS] =
@@ -363,11 +368,11 @@ pub fn parameter_table() -> Vec<ParamSpec> {
     }
     for d in 0..N_JOINTS {
         let n = d + 1;
-        row(ParamId::Ratio(d), format!("drive[{n}].ratio"), Quantity::Ratio, format!("gear ratio of axis {n}: motor speed / joint speed (the paper's mechanical advantage)"), SRC_RATIO, Some(f64::MIN_POSITIVE));
+        row(ParamId::Ratio(d), format!("drive[{n}].ratio"), Quantity::Ratio, format!("gear ratio of axis {n}: motor speed / joint speed (the paper's mechanical advantage)"), SRC_RATIO, Some(MIN_RATIO));
         row(ParamId::RotorInertia(d), format!("drive[{n}].rotorInertia"), Quantity::Inertia, format!("rotor inertia of motor {n} on its shaft; the joint sees ratio^2 times it"), SRC_ROTOR, Some(0.0));
         row(ParamId::Viscous(d), format!("drive[{n}].viscous"), Quantity::RotationalDamping, format!("viscous friction coefficient on motor shaft {n}"), SRC_VISCOUS, Some(0.0));
         row(ParamId::Coulomb(d), format!("drive[{n}].coulomb"), Quantity::Torque, format!("Coulomb friction torque on motor shaft {n}, smoothed by tanh(speed / coulombSpeed)"), SRC_COULOMB, Some(0.0));
-        row(ParamId::CoulombSpeed(d), format!("drive[{n}].coulombSpeed"), Quantity::AngularVelocity, format!("motor speed at which motor {n}'s Coulomb friction reaches tanh(1) = 76 % of its value"), SRC_COULOMB_SPEED, Some(f64::MIN_POSITIVE));
+        row(ParamId::CoulombSpeed(d), format!("drive[{n}].coulombSpeed"), Quantity::AngularVelocity, format!("motor speed at which motor {n}'s Coulomb friction reaches tanh(1) = 76 % of its value"), SRC_COULOMB_SPEED, Some(MIN_COULOMB_SPEED));
     }
     for j in 0..N_JOINTS {
         let n = j + 1;

@@ -13,6 +13,9 @@
 //! where variadic arguments go on the stack, hence the `cfg` below).
 #![cfg(not(all(target_arch = "aarch64", target_vendor = "apple")))]
 
+mod conformance;
+mod fmi_host;
+
 use std::ffi::{c_char, CStr, CString};
 use std::ptr::{null, null_mut};
 use std::sync::Mutex;
@@ -658,108 +661,19 @@ fn in_state(state: State) -> Fmu {
     fmu
 }
 
-/// Call the function `name` with valid arguments.
-fn call(fmu: &Fmu, name: &str) -> fmi2Status {
-    let c = fmu.c;
-    let t = unsafe { api::model_of::<D>(c).unwrap().time() };
-    let mut r = [0.0];
-    let mut i = [0];
-    let mut s: fmi2String = null();
-    let mut st = fmi2OK;
-    unsafe {
-        match name {
-            "SetDebugLogging" => api::set_debug_logging::<D>(c, 0, 0, null()),
-            "SetupExperiment" => api::setup_experiment::<D>(c, 0, 0.0, 0.0, 0, 0.0),
-            "EnterInitializationMode" => api::enter_initialization_mode::<D>(c),
-            "ExitInitializationMode" => api::exit_initialization_mode::<D>(c),
-            "Terminate" => api::terminate::<D>(c),
-            "Reset" => api::reset::<D>(c),
-            "GetReal" => api::get_real::<D>(c, &X, 1, r.as_mut_ptr()),
-            "GetInteger" => api::get_integer::<D>(c, &STEPS, 1, i.as_mut_ptr()),
-            "GetBoolean" => api::get_boolean::<D>(c, &DAMPED, 1, i.as_mut_ptr()),
-            "GetString" => api::get_string::<D>(c, null(), 0, &mut s),
-            "SetReal" => api::set_real::<D>(c, &F, 1, &1.0),
-            "SetInteger" => api::set_integer::<D>(c, null(), 0, null()),
-            "SetBoolean" => api::set_boolean::<D>(c, null(), 0, null()),
-            "SetString" => api::set_string::<D>(c, null(), 0, null()),
-            "GetFMUstate" => {
-                let mut p = null_mut();
-                let st = api::get_fmu_state::<D>(c, &mut p);
-                api::free_fmu_state::<D>(c, &mut p);
-                st
-            }
-            "GetDirectionalDerivative" => api::get_directional_derivative::<D>(c, null(), 0, null(), 0, null(), null_mut()),
-            "SetRealInputDerivatives" => api::set_real_input_derivatives::<D>(c, null(), 0, null(), null()),
-            "GetRealOutputDerivatives" => api::get_real_output_derivatives::<D>(c, null(), 0, null(), null_mut()),
-            "DoStep" => api::do_step::<D>(c, t, 0.01, 0),
-            "CancelStep" => api::cancel_step::<D>(c),
-            "GetStatus" => api::get_status::<D>(c, fmi2DoStepStatus, &mut st),
-            "GetRealStatus" => api::get_real_status::<D>(c, fmi2LastSuccessfulTime, r.as_mut_ptr()),
-            "GetIntegerStatus" => api::get_integer_status::<D>(c, fmi2DoStepStatus, i.as_mut_ptr()),
-            "GetBooleanStatus" => api::get_boolean_status::<D>(c, fmi2Terminated, i.as_mut_ptr()),
-            "GetStringStatus" => api::get_string_status::<D>(c, fmi2PendingStatus, &mut s),
-            _ => unreachable!("{name}"),
-        }
-    }
+/// The conformance matrix of `tests/conformance/` (the one table of
+/// expectations, shared with the robot's `tests/robot_reliability.rs`).
+impl conformance::Subject for Dummy {
+    const REAL_INPUT: u32 = F;
+    const DISCARDING_INPUT: f64 = 2.0 * HUGE_FORCE;
+    const REAL: u32 = X;
+    const INTEGER: Option<u32> = Some(STEPS);
+    const BOOLEAN: Option<u32> = Some(DAMPED);
 }
-
-/// The standard's co-simulation table (FMI 2.0.x section 4.2.4), written out
-/// independently of the layer's masks. Columns: Instantiated, Init,
-/// StepComplete, StepFailed, Terminated, Error.
-const TABLE: &[(&str, [u8; 6])] = &[
-    ("SetDebugLogging", [1, 1, 1, 1, 1, 1]),
-    ("SetupExperiment", [1, 0, 0, 0, 0, 0]),
-    ("EnterInitializationMode", [1, 0, 0, 0, 0, 0]),
-    ("ExitInitializationMode", [0, 1, 0, 0, 0, 0]),
-    ("Terminate", [0, 0, 1, 1, 0, 0]),
-    ("Reset", [1, 1, 1, 1, 1, 1]),
-    ("GetReal", [0, 1, 1, 1, 1, 1]),
-    ("GetInteger", [0, 1, 1, 1, 1, 1]),
-    ("GetBoolean", [0, 1, 1, 1, 1, 1]),
-    ("GetString", [0, 1, 1, 1, 1, 1]),
-    ("SetReal", [1, 1, 1, 0, 0, 0]),
-    ("SetInteger", [1, 1, 1, 0, 0, 0]),
-    ("SetBoolean", [1, 1, 1, 0, 0, 0]),
-    ("SetString", [1, 1, 1, 0, 0, 0]),
-    ("GetFMUstate", [1, 1, 1, 1, 1, 1]),
-    ("GetDirectionalDerivative", [0, 1, 1, 1, 1, 1]),
-    ("SetRealInputDerivatives", [1, 1, 1, 0, 0, 0]),
-    ("GetRealOutputDerivatives", [0, 0, 1, 1, 1, 1]),
-    ("DoStep", [0, 0, 1, 0, 0, 0]),
-    ("CancelStep", [0, 0, 0, 0, 0, 0]),
-    ("GetStatus", [0, 0, 1, 1, 1, 0]),
-    ("GetRealStatus", [0, 0, 1, 1, 1, 0]),
-    ("GetIntegerStatus", [0, 0, 1, 1, 1, 0]),
-    ("GetBooleanStatus", [0, 0, 1, 1, 1, 0]),
-    ("GetStringStatus", [0, 0, 1, 1, 1, 0]),
-];
-
-const STATES: [State; 6] =
-    [State::Instantiated, State::InitializationMode, State::StepComplete, State::StepFailed, State::Terminated, State::Error];
 
 #[test]
 fn every_function_in_every_state_follows_the_standard_table() {
-    for (name, row) in TABLE {
-        for (state, &allowed) in STATES.iter().zip(row) {
-            let fmu = in_state(*state);
-            let status = call(&fmu, name);
-            let msgs = fmu.messages();
-            let refused = msgs.iter().any(|m| {
-                m.status == fmi2Error && (m.text.contains("not allowed in state") || m.text.contains("synchronous"))
-            });
-            if allowed == 1 {
-                assert!(!refused, "fmi2{name} in {state}: {msgs:?}");
-                assert_ne!(status, fmi2Fatal);
-            } else {
-                assert_eq!(status, fmi2Error, "fmi2{name} in {state}");
-                assert!(refused, "fmi2{name} in {state}: {msgs:?}");
-                assert_eq!(fmu.state(), State::Error, "fmi2{name} refused in {state} must go to Error");
-                if *name != "CancelStep" {
-                    assert_eq!(msgs[0].text, format!("fmi2{name}: not allowed in state {state}"));
-                }
-            }
-        }
-    }
+    assert_eq!(conformance::walk::<D>(), 34 * 8);
 }
 
 #[test]

@@ -1,0 +1,106 @@
+//! Misuse of the real robot FMU ([`RobotFmu`]) through its C API:
+//! - the conformance matrix of `tests/conformance/` (every function in every
+//!   state, with status, message and the state afterwards);
+//! - serialized FMU states of another FMU version or truncated, refused with
+//!   a clear message through the exported `fmi2*` symbols, the instance still
+//!   usable after restoring a good state.
+//!
+//! Concurrency (8 instances on 4 threads), serialized states across instances
+//! and the zero-allocation step loop are in `tests/robot_fmu_api.rs` and
+//! `tests/no_alloc_step.rs`; a serialized state restored in a new process is in
+//! `tests/fmpy/test_cosimulation.py`.
+#![cfg(not(all(target_arch = "aarch64", target_vendor = "apple")))]
+
+mod conformance;
+mod fmi_host;
+
+use std::ffi::c_char;
+use std::ptr::null_mut;
+
+use conformance::Subject;
+use fanuc_am100ib as lib;
+use fanuc_am100ib::fmi2::state_machine::State;
+use fanuc_am100ib::fmi2::types::fmi2Status::*;
+use fanuc_am100ib::fmi2::FmuModel;
+use fanuc_am100ib::fmu::RobotFmu;
+use fmi_host::Inst;
+
+impl Subject for RobotFmu {
+    const REAL_INPUT: u32 = 102; // drive[2].torque
+    const DISCARDING_INPUT: f64 = 1e12;
+    const REAL: u32 = 201; // joint[1].angle
+    const INTEGER: Option<u32> = None;
+    const BOOLEAN: Option<u32> = Some(2001); // hardStops.enabled
+}
+
+#[test]
+fn the_subject_value_references_are_the_named_variables() {
+    let name = |vr: u32| RobotFmu::variables().into_iter().find(|v| v.value_reference == vr).unwrap().name;
+    assert_eq!(name(RobotFmu::REAL_INPUT), "drive[2].torque");
+    assert_eq!(name(RobotFmu::REAL), "joint[1].angle");
+    assert_eq!(name(RobotFmu::BOOLEAN.unwrap()), "hardStops.enabled");
+}
+
+#[test]
+fn every_function_in_every_state_for_the_robot() {
+    let cells = conformance::walk::<RobotFmu>();
+    assert_eq!(cells, 34 * 8);
+}
+
+/// Deserialize `bytes` through the exported symbol; the status and the last message.
+fn exported_deserialize(f: &Inst<RobotFmu>, bytes: &[u8]) -> (lib::fmi2::types::fmi2Status, String) {
+    let mut s = null_mut();
+    let st = unsafe { lib::fmi2DeSerializeFMUstate(f.c, bytes.as_ptr() as *const c_char, bytes.len(), &mut s) };
+    if !s.is_null() {
+        unsafe { lib::fmi2FreeFMUstate(f.c, &mut s) };
+    }
+    (st, f.last())
+}
+
+#[test]
+fn serialized_states_of_another_version_or_truncated_are_refused_through_the_exported_api() {
+    let a = conformance::in_state::<RobotFmu>(State::StepComplete);
+    let good = a.serialized_state();
+    let n = good.len();
+    let version = env!("CARGO_PKG_VERSION");
+    // The crate version string starts at byte 16 (after magic, layer version, u32 length).
+    assert_eq!(&good[16..16 + version.len()], version.as_bytes());
+    let mut other_version = good.clone();
+    other_version[16] = if other_version[16] == b'9' { b'8' } else { b'9' };
+    let theirs = String::from_utf8(other_version[16..16 + version.len()].to_vec()).unwrap();
+
+    let cases: Vec<(&str, Vec<u8>, String)> = vec![
+        ("another FMU version", other_version, format!("state is from FMU version {theirs}")),
+        ("truncated by one byte", good[..n - 1].to_vec(), format!("truncated: {} bytes of {n}", n - 1)),
+        ("truncated to half", good[..n / 2].to_vec(), format!("truncated: {} bytes of {n}", n / 2)),
+        ("header only", good[..20].to_vec(), "truncated: 20 bytes of at least".into()),
+        ("empty", Vec::new(), "truncated: 0 bytes of at least 8".into()),
+    ];
+    let expected = {
+        let b = conformance::in_state::<RobotFmu>(State::Instantiated);
+        b.init();
+        b.step(0.01);
+        (0..20).map(|_| (b.step(0.01), b.get_real(&[201, 202, 203]).1)).collect::<Vec<_>>()
+    };
+    for (what, bytes, needle) in cases {
+        let b = Inst::<RobotFmu>::new("restored");
+        let (st, msg) = exported_deserialize(&b, &bytes);
+        assert_eq!(st, fmi2Error, "{what}");
+        assert!(msg.starts_with("fmi2DeSerializeFMUstate: ") && msg.contains(&needle), "{what}: {msg:?} lacks {needle:?}");
+        assert_eq!(b.state(), State::Error, "{what}");
+        // Still usable: the good state restores (allowed in Error) and continues
+        // exactly like the instance it came from.
+        let mut s = null_mut();
+        let st = unsafe { lib::fmi2DeSerializeFMUstate(b.c, good.as_ptr() as *const c_char, n, &mut s) };
+        assert_eq!(st, fmi2OK, "{}", b.last());
+        assert_eq!(unsafe { lib::fmi2SetFMUstate(b.c, s) }, fmi2OK);
+        assert_eq!(unsafe { lib::fmi2FreeFMUstate(b.c, &mut s) }, fmi2OK);
+        assert_eq!(b.state(), State::StepComplete);
+        let got: Vec<_> = (0..20).map(|_| (b.step(0.01), b.get_real(&[201, 202, 203]).1)).collect();
+        assert_eq!(got.len(), expected.len());
+        for (g, e) in got.iter().zip(&expected) {
+            assert_eq!(g.0, e.0);
+            assert_eq!(g.1.iter().map(|x| x.to_bits()).collect::<Vec<_>>(), e.1.iter().map(|x| x.to_bits()).collect::<Vec<_>>());
+        }
+    }
+}

@@ -11,6 +11,7 @@
 use super::joints::JOINT_AXES;
 use super::dynamics::{DynamicModel, JointRotations};
 use super::joints::{Axis, AxisRotation};
+use super::unroll::unroll;
 use super::{Mat3, Mat6, Vec3, N_JOINTS};
 
 /// A symmetric 3x3 tensor.
@@ -108,26 +109,28 @@ pub fn mass_matrix(model: &DynamicModel, rot: &JointRotations) -> Mat6 {
         let b = &model.bodies[i];
         Composite { mass: b.mass, first_moment: b.first_moment, inertia: Sym3::from_matrix(&b.inertia) }
     });
-    for i in (1..N_JOINTS).rev() {
+    unroll!(i in [5, 4, 3, 2, 1] {
         let child = composite[i];
-        composite[i - 1].add_child(&child, &rot.0[i], &model.offsets[i]);
-    }
+        composite[i - 1].add_child(&child, &rot.joint(i), &model.offsets[i]);
+    });
     let mut m = Mat6::zeros();
-    for j in 0..N_JOINTS {
+    unroll!(j in [0, 1, 2, 3, 4, 5] {
         let (k, sign) = (JOINT_AXES[j].index(), JOINT_AXES[j].sign);
         let axis = JOINT_AXES[j].unit_vector();
         let c = &composite[j];
         let mut f = axis.cross(&c.first_moment);
         let mut n = c.inertia.column(k) * sign;
         m[(j, j)] = sign * n[k];
-        for i in (0..j).rev() {
-            let r = &rot.0[i + 1];
-            f = r.apply(&f);
-            n = r.apply(&n) + model.offsets[i + 1].cross(&f);
-            let value = JOINT_AXES[i].sign * n[JOINT_AXES[i].index()];
-            m[(i, j)] = value;
-            m[(j, i)] = value;
-        }
-    }
+        unroll!(i in [4, 3, 2, 1, 0] {
+            if i < j {
+                let r = &rot.joint(i + 1);
+                f = r.apply(&f);
+                n = r.apply(&n) + model.offsets[i + 1].cross(&f);
+                let value = JOINT_AXES[i].sign * n[JOINT_AXES[i].index()];
+                m[(i, j)] = value;
+                m[(j, i)] = value;
+            }
+        });
+    });
     m
 }

@@ -58,8 +58,26 @@ pub struct DynamicModel {
 
 /// The rotation of each link frame relative to its parent for one set of joint angles;
 /// computed once and shared by the algorithms of one evaluation.
+///
+/// Only the sine and cosine are stored: [`JointRotations::joint`] takes the axis from the
+/// constant [`JOINT_AXES`], so that in the unrolled loops of the algorithms (see
+/// [`unroll!`](super::unroll)) the axis is known at compile time and each rotation
+/// compiles to its two-component form. Carrying the axis as data instead left a runtime
+/// `match` at every rotation (with the unrolling, 2312 -> 1532 instructions per CRBA and
+/// 5828 -> 4788 per forward dynamics with callgrind).
 #[derive(Debug, Clone, Copy)]
-pub struct JointRotations(pub [AxisRotation; N_JOINTS]);
+pub struct JointRotations {
+    sin: [f64; N_JOINTS],
+    cos: [f64; N_JOINTS],
+}
+
+impl JointRotations {
+    /// The rotation of link `i` relative to link `i - 1`.
+    #[inline(always)]
+    pub fn joint(&self, i: usize) -> AxisRotation {
+        AxisRotation { axis: JOINT_AXES[i].axis, sin: self.sin[i], cos: self.cos[i] }
+    }
+}
 
 impl DynamicModel {
     pub fn new(params: &RobotParams) -> Self {
@@ -81,6 +99,7 @@ impl DynamicModel {
     /// Joint rotations for physical angles `theta` (rad).
     #[inline]
     pub fn rotations(&self, theta: &Vec6) -> JointRotations {
-        JointRotations(std::array::from_fn(|i| JOINT_AXES[i].axis_rotation(theta[i])))
+        let r: [AxisRotation; N_JOINTS] = std::array::from_fn(|i| JOINT_AXES[i].axis_rotation(theta[i]));
+        JointRotations { sin: r.map(|r| r.sin), cos: r.map(|r| r.cos) }
     }
 }

@@ -18,9 +18,11 @@ pub mod forward_dynamics;
 pub mod hard_stops;
 pub mod joints;
 pub mod kinematics;
+pub mod motor;
 pub mod params;
 pub mod rnea;
 pub mod system;
+mod unroll;
 pub mod urdf;
 
 pub use dynamics::DynamicModel;

@@ -10,6 +10,7 @@
 
 use super::joints::JOINT_AXES;
 use super::dynamics::{DynamicModel, JointRotations};
+use super::unroll::unroll;
 use super::{Vec3, Vec6, N_JOINTS};
 
 /// Torques on the six physical joint axes (N.m) that move the arm (links and payload)
@@ -21,8 +22,8 @@ pub fn rnea(model: &DynamicModel, rot: &JointRotations, qd: &Vec6, qdd: &Vec6, g
     let mut w = Vec3::zeros();
     let mut wd = Vec3::zeros();
     let mut vd = -gravity;
-    for i in 0..N_JOINTS {
-        let r = &rot.0[i];
+    unroll!(i in [0, 1, 2, 3, 4, 5] {
+        let r = &rot.joint(i);
         let p = &model.offsets[i];
         let k = JOINT_AXES[i].index();
         let s = JOINT_AXES[i].sign;
@@ -39,17 +40,17 @@ pub fn rnea(model: &DynamicModel, rot: &JointRotations, qd: &Vec6, qdd: &Vec6, g
         let h = &b.first_moment;
         force[i] = vd * b.mass + wd.cross(h) + w.cross(&w.cross(h));
         moment[i] = b.inertia * wd + w.cross(&(b.inertia * w)) + h.cross(&vd);
-    }
+    });
     let mut tau = Vec6::zeros();
-    for i in (0..N_JOINTS).rev() {
+    unroll!(i in [5, 4, 3, 2, 1, 0] {
         if i + 1 < N_JOINTS {
-            let r = &rot.0[i + 1];
+            let r = &rot.joint(i + 1);
             let f_child = r.apply(&force[i + 1]);
             let n_child = r.apply(&moment[i + 1]) + model.offsets[i + 1].cross(&f_child);
             force[i] += f_child;
             moment[i] += n_child;
         }
         tau[i] = JOINT_AXES[i].sign * moment[i][JOINT_AXES[i].index()];
-    }
+    });
     tau
 }

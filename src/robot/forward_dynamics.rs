@@ -9,6 +9,7 @@
 use super::crba::mass_matrix;
 use super::dynamics::DynamicModel;
 use super::rnea::rnea;
+use super::unroll::unroll;
 use super::{Mat6, Vec6};
 
 /// Physical joint accelerations (rad/s2) under generalized joint torques `tau`
@@ -29,48 +30,61 @@ pub fn forward_dynamics(model: &DynamicModel, theta: &Vec6, theta_dot: &Vec6, ta
 #[inline]
 pub fn cholesky_solve(a: Mat6, b: Vec6) -> Option<Vec6> {
     const N: usize = 6;
-    // Plain arrays with constant bounds: the loops unroll and lose their bounds checks.
+    // Plain arrays, every loop written out by `unroll!` (LLVM kept the triangular loops
+    // as loops): 4788 -> 4559 instructions per forward dynamics with callgrind.
     let mut l = [[0.0f64; N]; N];
-    for (i, row) in l.iter_mut().enumerate() {
-        for (j, v) in row.iter_mut().enumerate().take(i + 1) {
-            *v = a[(i, j)];
-        }
-    }
-    for j in 0..N {
+    unroll!(i in [0, 1, 2, 3, 4, 5] {
+        unroll!(j in [0, 1, 2, 3, 4, 5] {
+            if j <= i {
+                l[i][j] = a[(i, j)];
+            }
+        });
+    });
+    unroll!(j in [0, 1, 2, 3, 4, 5] {
         let mut d = l[j][j];
-        for k in 0..j {
-            d -= l[j][k] * l[j][k];
-        }
+        unroll!(k in [0, 1, 2, 3, 4] {
+            if k < j {
+                d -= l[j][k] * l[j][k];
+            }
+        });
         if d.partial_cmp(&0.0) != Some(std::cmp::Ordering::Greater) {
             return None;
         }
         let d = d.sqrt();
         l[j][j] = d;
         let inv = 1.0 / d;
-        for i in (j + 1)..N {
-            let mut v = l[i][j];
-            for k in 0..j {
-                v -= l[i][k] * l[j][k];
+        unroll!(i in [1, 2, 3, 4, 5] {
+            if i > j {
+                let mut v = l[i][j];
+                unroll!(k in [0, 1, 2, 3, 4] {
+                    if k < j {
+                        v -= l[i][k] * l[j][k];
+                    }
+                });
+                l[i][j] = v * inv;
             }
-            l[i][j] = v * inv;
-        }
-    }
+        });
+    });
     // L y = b, then L^T x = y.
     let mut x = [0.0f64; N];
-    for i in 0..N {
+    unroll!(i in [0, 1, 2, 3, 4, 5] {
         let mut v = b[i];
-        for k in 0..i {
-            v -= l[i][k] * x[k];
-        }
+        unroll!(k in [0, 1, 2, 3, 4] {
+            if k < i {
+                v -= l[i][k] * x[k];
+            }
+        });
         x[i] = v / l[i][i];
-    }
-    for i in (0..N).rev() {
+    });
+    unroll!(i in [5, 4, 3, 2, 1, 0] {
         let mut v = x[i];
-        for k in (i + 1)..N {
-            v -= l[k][i] * x[k];
-        }
+        unroll!(k in [1, 2, 3, 4, 5] {
+            if k > i {
+                v -= l[k][i] * x[k];
+            }
+        });
         x[i] = v / l[i][i];
-    }
+    });
     Some(Vec6::from(x))
 }
 

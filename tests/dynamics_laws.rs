@@ -155,6 +155,7 @@ fn energy_is_conserved_without_friction_stops_or_input() {
         max_drift = max_drift.max((energy(&state) - e0).abs());
     }
     // Relative to the largest kinetic energy reached: the energy that changed form.
+    eprintln!("energy drift over 10 s: {max_drift:.3e} J of {max_kinetic:.1} J peak kinetic energy ({:.2e} relative)", max_drift / max_kinetic);
     assert!(max_kinetic > 10.0, "the arm must really swing ({max_kinetic} J)");
     assert!(max_drift < 1e-6 * max_kinetic, "drift {max_drift} J of {max_kinetic} J");
 }
@@ -214,6 +215,7 @@ fn rk4_converges_at_fourth_order_and_the_default_step_is_accurate() {
     let (q1, q2, q4, q16) = (run(4.0 * h), run(2.0 * h), run(h), run(h / 16.0));
     assert!((q1 - q0).amax() > 0.2, "the arm must move: {}", (q1 - q0).amax());
     let ratio = (q1 - q2).amax() / (q2 - q4).amax();
+    eprintln!("RK4 step-halving ratio {ratio:.2}; default step vs 16x finer: {:.3e} rad", (q4 - q16).amax());
     assert!((12.0..20.0).contains(&ratio), "halving the step should shrink the change 16x, got {ratio}");
     let error = (q4 - q16).amax();
     assert!(error < 1e-6, "default step {h} s is {error} rad off a 16x finer run");

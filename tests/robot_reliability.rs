@@ -104,3 +104,24 @@ fn serialized_states_of_another_version_or_truncated_are_refused_through_the_exp
         }
     }
 }
+
+#[test]
+fn a_huge_communication_step_is_discarded_at_once_not_a_hang() {
+    for h in [1e300, f64::MAX, 1e9] {
+        let f = conformance::in_state::<RobotFmu>(State::StepComplete);
+        let t0 = f.time();
+        let mut saved = f.get_state();
+        let started = std::time::Instant::now();
+        assert_eq!(f.step(h), fmi2Discard, "h = {h}");
+        assert!(started.elapsed().as_secs_f64() < 1.0, "h = {h}");
+        assert!(f.last().contains("more than 10000000") && f.last().contains("use a shorter communication step"), "{}", f.last());
+        assert_eq!(f.state(), State::StepFailed);
+        assert_eq!(f.time(), t0);
+        let mut last = f64::NAN;
+        assert_eq!(unsafe { lib::fmi2GetRealStatus(f.c, lib::fmi2::types::fmi2LastSuccessfulTime, &mut last) }, fmi2OK);
+        assert_eq!(last, t0);
+        assert_eq!(unsafe { lib::fmi2SetFMUstate(f.c, saved) }, fmi2OK);
+        assert_eq!(f.step(0.01), fmi2OK, "{}", f.last());
+        f.free_state(&mut saved);
+    }
+}

@@ -15,6 +15,11 @@ use crate::robot::system::RobotSystem;
 /// robot's fastest axis (J6, 9 rad/s), reached only by a runaway input or parameter set.
 pub const DIVERGENCE_SPEED: f64 = 1000.0;
 
+/// Most RK4 steps one call may take (a 1 s step at the smallest `solver.step`,
+/// 1e-7 s). A longer call is refused before it starts: without a bound, a
+/// communication step of 1e300 s would loop for ever and hang the host.
+pub const MAX_SUBSTEPS: u64 = 10_000_000;
+
 /// Why a step was not completed.
 #[derive(Debug, Clone, PartialEq)]
 pub struct Diverged {
@@ -41,7 +46,16 @@ pub fn advance(system: &RobotSystem, state: &mut State, t: f64, t_end: f64, h: f
     if span <= 0.0 {
         return Ok(());
     }
-    let n = ((span / h) - 1e-9).ceil().max(1.0) as u64;
+    let n = ((span / h) - 1e-9).ceil().max(1.0);
+    if !(n <= MAX_SUBSTEPS as f64) {
+        return Err(Diverged {
+            time: t,
+            reason: format!(
+                "a step of {span} s would take {n:e} RK4 steps of solver.step = {h} s, more than {MAX_SUBSTEPS}: use a shorter communication step"
+            ),
+        });
+    }
+    let n = n as u64;
     for k in 0..n {
         let t_k = t + k as f64 * h;
         let step = if k + 1 == n { t_end - t_k } else { h };

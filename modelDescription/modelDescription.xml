@@ -1,7 +1,10 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="Fanuc AM100iB" guid="{ed714e98-3b72-e4bb-fb87-f262b4c73aed}" description="Fanuc AM100iB (ARC Mate 100iB) six-axis arc-welding robot: rigid-body dynamics with gear, rotor inertia and friction per axis; driving and friction torques on the motor shafts in; joint and motor kinematics, member and motor loading torques, TCP pose and energies out." generationTool="fanuc_am100ib 0.1.0 (Rust)" variableNamingConvention="structured">
+<fmiModelDescription fmiVersion="2.0" modelName="Fanuc AM100iB" guid="{1da3bf8a-5ae9-4c93-a53f-96138570fdf1}" description="Fanuc AM100iB (ARC Mate 100iB) six-axis arc-welding robot: rigid-body dynamics with gear, rotor inertia and friction per axis; driving and friction torques on the motor shafts in; joint and motor kinematics, member and motor loading torques, motor currents, voltages and electrical power (equivalent DC motors), TCP pose and energies out." generationTool="fanuc_am100ib 0.1.0 (Rust)" variableNamingConvention="structured">
   <CoSimulation modelIdentifier="FanucAM100iB" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="false" maxOutputDerivativeOrder="0" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
   <UnitDefinitions>
+    <Unit name="A">
+      <BaseUnit A="1"/>
+    </Unit>
     <Unit name="J">
       <BaseUnit kg="1" m="2" s="-2"/>
     </Unit>
@@ -11,8 +14,17 @@
     <Unit name="N.m.s/rad">
       <BaseUnit kg="1" m="2" s="-1" rad="-1"/>
     </Unit>
+    <Unit name="N.m/A">
+      <BaseUnit kg="1" m="2" s="-2" A="-1"/>
+    </Unit>
     <Unit name="N.m/rad">
       <BaseUnit kg="1" m="2" s="-2" rad="-1"/>
+    </Unit>
+    <Unit name="V">
+      <BaseUnit kg="1" m="2" s="-3" A="-1"/>
+    </Unit>
+    <Unit name="V.s/rad">
+      <BaseUnit kg="1" m="2" s="-2" A="-1" rad="-1"/>
     </Unit>
     <Unit name="W">
       <BaseUnit kg="1" m="2" s="-3"/>
@@ -33,6 +45,9 @@
     </Unit>
     <Unit name="m/s2">
       <BaseUnit m="1" s="-2"/>
+    </Unit>
+    <Unit name="ohm">
+      <BaseUnit kg="1" m="2" s="-3" A="-2"/>
     </Unit>
     <Unit name="rad">
       <BaseUnit rad="1"/>
@@ -243,6 +258,60 @@
     <ScalarVariable name="motor[6].power" valueReference="336" description="mechanical power of motor 6: drive[6].torque times motor[6].speed" causality="output" variability="continuous" initial="calculated">
       <Real unit="W"/>
     </ScalarVariable>
+    <ScalarVariable name="motor[1].current" valueReference="341" description="current of motor 1 (equivalent DC motor): drive[1].torque / motor[1].torqueConstant" causality="output" variability="continuous" initial="calculated">
+      <Real unit="A"/>
+    </ScalarVariable>
+    <ScalarVariable name="motor[2].current" valueReference="342" description="current of motor 2 (equivalent DC motor): drive[2].torque / motor[2].torqueConstant" causality="output" variability="continuous" initial="calculated">
+      <Real unit="A"/>
+    </ScalarVariable>
+    <ScalarVariable name="motor[3].current" valueReference="343" description="current of motor 3 (equivalent DC motor): drive[3].torque / motor[3].torqueConstant" causality="output" variability="continuous" initial="calculated">
+      <Real unit="A"/>
+    </ScalarVariable>
+    <ScalarVariable name="motor[4].current" valueReference="344" description="current of motor 4 (equivalent DC motor): drive[4].torque / motor[4].torqueConstant" causality="output" variability="continuous" initial="calculated">
+      <Real unit="A"/>
+    </ScalarVariable>
+    <ScalarVariable name="motor[5].current" valueReference="345" description="current of motor 5 (equivalent DC motor): drive[5].torque / motor[5].torqueConstant" causality="output" variability="continuous" initial="calculated">
+      <Real unit="A"/>
+    </ScalarVariable>
+    <ScalarVariable name="motor[6].current" valueReference="346" description="current of motor 6 (equivalent DC motor): drive[6].torque / motor[6].torqueConstant" causality="output" variability="continuous" initial="calculated">
+      <Real unit="A"/>
+    </ScalarVariable>
+    <ScalarVariable name="motor[1].voltage" valueReference="351" description="terminal voltage of motor 1 (equivalent DC motor, no inductance): motor[1].resistance * motor[1].current + motor[1].backEmfConstant * motor[1].speed" causality="output" variability="continuous" initial="calculated">
+      <Real unit="V"/>
+    </ScalarVariable>
+    <ScalarVariable name="motor[2].voltage" valueReference="352" description="terminal voltage of motor 2 (equivalent DC motor, no inductance): motor[2].resistance * motor[2].current + motor[2].backEmfConstant * motor[2].speed" causality="output" variability="continuous" initial="calculated">
+      <Real unit="V"/>
+    </ScalarVariable>
+    <ScalarVariable name="motor[3].voltage" valueReference="353" description="terminal voltage of motor 3 (equivalent DC motor, no inductance): motor[3].resistance * motor[3].current + motor[3].backEmfConstant * motor[3].speed" causality="output" variability="continuous" initial="calculated">
+      <Real unit="V"/>
+    </ScalarVariable>
+    <ScalarVariable name="motor[4].voltage" valueReference="354" description="terminal voltage of motor 4 (equivalent DC motor, no inductance): motor[4].resistance * motor[4].current + motor[4].backEmfConstant * motor[4].speed" causality="output" variability="continuous" initial="calculated">
+      <Real unit="V"/>
+    </ScalarVariable>
+    <ScalarVariable name="motor[5].voltage" valueReference="355" description="terminal voltage of motor 5 (equivalent DC motor, no inductance): motor[5].resistance * motor[5].current + motor[5].backEmfConstant * motor[5].speed" causality="output" variability="continuous" initial="calculated">
+      <Real unit="V"/>
+    </ScalarVariable>
+    <ScalarVariable name="motor[6].voltage" valueReference="356" description="terminal voltage of motor 6 (equivalent DC motor, no inductance): motor[6].resistance * motor[6].current + motor[6].backEmfConstant * motor[6].speed" causality="output" variability="continuous" initial="calculated">
+      <Real unit="V"/>
+    </ScalarVariable>
+    <ScalarVariable name="motor[1].electricalPower" valueReference="361" description="electrical power drawn by motor 1: motor[1].voltage * motor[1].current (copper loss plus mechanical power when Ke = Kt)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="W"/>
+    </ScalarVariable>
+    <ScalarVariable name="motor[2].electricalPower" valueReference="362" description="electrical power drawn by motor 2: motor[2].voltage * motor[2].current (copper loss plus mechanical power when Ke = Kt)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="W"/>
+    </ScalarVariable>
+    <ScalarVariable name="motor[3].electricalPower" valueReference="363" description="electrical power drawn by motor 3: motor[3].voltage * motor[3].current (copper loss plus mechanical power when Ke = Kt)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="W"/>
+    </ScalarVariable>
+    <ScalarVariable name="motor[4].electricalPower" valueReference="364" description="electrical power drawn by motor 4: motor[4].voltage * motor[4].current (copper loss plus mechanical power when Ke = Kt)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="W"/>
+    </ScalarVariable>
+    <ScalarVariable name="motor[5].electricalPower" valueReference="365" description="electrical power drawn by motor 5: motor[5].voltage * motor[5].current (copper loss plus mechanical power when Ke = Kt)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="W"/>
+    </ScalarVariable>
+    <ScalarVariable name="motor[6].electricalPower" valueReference="366" description="electrical power drawn by motor 6: motor[6].voltage * motor[6].current (copper loss plus mechanical power when Ke = Kt)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="W"/>
+    </ScalarVariable>
     <ScalarVariable name="tcp.x" valueReference="400" description="x of the TCP in WORLD" causality="output" variability="continuous" initial="calculated">
       <Real unit="m" displayUnit="mm"/>
     </ScalarVariable>
@@ -283,6 +352,12 @@
       <Real unit="J"/>
     </ScalarVariable>
     <ScalarVariable name="robot.potentialEnergy" valueReference="504" description="gravitational potential energy of links and payload, zero at the WORLD origin" causality="output" variability="continuous" initial="calculated">
+      <Real unit="J"/>
+    </ScalarVariable>
+    <ScalarVariable name="drives.electricalEnergy" valueReference="505" description="electrical energy drawn by the six motors since the start (u i integrated): drives.energy + drives.copperLoss when backEmfConstant = torqueConstant" causality="output" variability="continuous" initial="calculated">
+      <Real unit="J"/>
+    </ScalarVariable>
+    <ScalarVariable name="drives.copperLoss" valueReference="506" description="energy lost in the six motors' windings since the start (R i^2 integrated)" causality="output" variability="continuous" initial="calculated">
       <Real unit="J"/>
     </ScalarVariable>
     <ScalarVariable name="joint[1].origin.x" valueReference="1000" description="x of joint 1's origin in link 0's frame (zero pose) [default: exact: ROS-Industrial fanuc_m6ib_support (m6ib_macro.xacro), reproduces the paper's Tables 2-5]" causality="parameter" variability="fixed">
@@ -756,6 +831,60 @@
     <ScalarVariable name="tool.r" valueReference="1156" description="Fanuc R of the tool frame relative to the flange frame [default: default: TCP at the flange centre, as in the paper's tests]" causality="parameter" variability="fixed">
       <Real unit="rad" displayUnit="deg" start="0"/>
     </ScalarVariable>
+    <ScalarVariable name="motor[1].torqueConstant" valueReference="1157" description="torque constant Kt of motor 1: motor[1].current = drive[1].torque / Kt [default: estimate: the winding is chosen so that the back-EMF at top speed fits the amplifier's DC bus (~300 V for FANUC's 200 V class): ~4000 rpm = 420 rad/s on every axis (AM100iB.md ratios and max speeds) with ~50 V left for R i gives Ke ~ 250 V / 420 rad/s ~ 0.6 V.s/rad, the same for the alpha-iS 8 class (J1-J3) and beta/alpha-iS 1-2 class (J4-J6) motors; Kt = Ke in SI for an ideal machine]" causality="parameter" variability="fixed">
+      <Real unit="N.m/A" start="0.6" min="0.000001"/>
+    </ScalarVariable>
+    <ScalarVariable name="motor[1].backEmfConstant" valueReference="1158" description="back-EMF constant Ke of motor 1: motor[1].voltage = R i + Ke motor[1].speed; Ke = Kt in SI for an ideal machine (otherwise the electrical energy is not drive work + copper loss) [default: estimate: the winding is chosen so that the back-EMF at top speed fits the amplifier's DC bus (~300 V for FANUC's 200 V class): ~4000 rpm = 420 rad/s on every axis (AM100iB.md ratios and max speeds) with ~50 V left for R i gives Ke ~ 250 V / 420 rad/s ~ 0.6 V.s/rad, the same for the alpha-iS 8 class (J1-J3) and beta/alpha-iS 1-2 class (J4-J6) motors; Kt = Ke in SI for an ideal machine]" causality="parameter" variability="fixed">
+      <Real unit="V.s/rad" start="0.6" min="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="motor[1].resistance" valueReference="1159" description="winding resistance R of motor 1 (equivalent DC motor; no inductance: L/R of a few ms is below the communication step) [default: estimate: copper loss at the rated torque of a few % of the rated output: J1-J3 (alpha-iS 8 class, ~8 N.m, ~2.5 kW) ~100 W at 13 A gives ~0.6 ohm; J4-J6 (beta/alpha-iS 1-2 class, ~1.5 N.m, ~0.5 kW) ~30 W at 2.5 A gives ~5 ohm]" causality="parameter" variability="fixed">
+      <Real unit="ohm" start="0.6" min="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="motor[2].torqueConstant" valueReference="1160" description="torque constant Kt of motor 2: motor[2].current = drive[2].torque / Kt [default: estimate: the winding is chosen so that the back-EMF at top speed fits the amplifier's DC bus (~300 V for FANUC's 200 V class): ~4000 rpm = 420 rad/s on every axis (AM100iB.md ratios and max speeds) with ~50 V left for R i gives Ke ~ 250 V / 420 rad/s ~ 0.6 V.s/rad, the same for the alpha-iS 8 class (J1-J3) and beta/alpha-iS 1-2 class (J4-J6) motors; Kt = Ke in SI for an ideal machine]" causality="parameter" variability="fixed">
+      <Real unit="N.m/A" start="0.6" min="0.000001"/>
+    </ScalarVariable>
+    <ScalarVariable name="motor[2].backEmfConstant" valueReference="1161" description="back-EMF constant Ke of motor 2: motor[2].voltage = R i + Ke motor[2].speed; Ke = Kt in SI for an ideal machine (otherwise the electrical energy is not drive work + copper loss) [default: estimate: the winding is chosen so that the back-EMF at top speed fits the amplifier's DC bus (~300 V for FANUC's 200 V class): ~4000 rpm = 420 rad/s on every axis (AM100iB.md ratios and max speeds) with ~50 V left for R i gives Ke ~ 250 V / 420 rad/s ~ 0.6 V.s/rad, the same for the alpha-iS 8 class (J1-J3) and beta/alpha-iS 1-2 class (J4-J6) motors; Kt = Ke in SI for an ideal machine]" causality="parameter" variability="fixed">
+      <Real unit="V.s/rad" start="0.6" min="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="motor[2].resistance" valueReference="1162" description="winding resistance R of motor 2 (equivalent DC motor; no inductance: L/R of a few ms is below the communication step) [default: estimate: copper loss at the rated torque of a few % of the rated output: J1-J3 (alpha-iS 8 class, ~8 N.m, ~2.5 kW) ~100 W at 13 A gives ~0.6 ohm; J4-J6 (beta/alpha-iS 1-2 class, ~1.5 N.m, ~0.5 kW) ~30 W at 2.5 A gives ~5 ohm]" causality="parameter" variability="fixed">
+      <Real unit="ohm" start="0.6" min="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="motor[3].torqueConstant" valueReference="1163" description="torque constant Kt of motor 3: motor[3].current = drive[3].torque / Kt [default: estimate: the winding is chosen so that the back-EMF at top speed fits the amplifier's DC bus (~300 V for FANUC's 200 V class): ~4000 rpm = 420 rad/s on every axis (AM100iB.md ratios and max speeds) with ~50 V left for R i gives Ke ~ 250 V / 420 rad/s ~ 0.6 V.s/rad, the same for the alpha-iS 8 class (J1-J3) and beta/alpha-iS 1-2 class (J4-J6) motors; Kt = Ke in SI for an ideal machine]" causality="parameter" variability="fixed">
+      <Real unit="N.m/A" start="0.6" min="0.000001"/>
+    </ScalarVariable>
+    <ScalarVariable name="motor[3].backEmfConstant" valueReference="1164" description="back-EMF constant Ke of motor 3: motor[3].voltage = R i + Ke motor[3].speed; Ke = Kt in SI for an ideal machine (otherwise the electrical energy is not drive work + copper loss) [default: estimate: the winding is chosen so that the back-EMF at top speed fits the amplifier's DC bus (~300 V for FANUC's 200 V class): ~4000 rpm = 420 rad/s on every axis (AM100iB.md ratios and max speeds) with ~50 V left for R i gives Ke ~ 250 V / 420 rad/s ~ 0.6 V.s/rad, the same for the alpha-iS 8 class (J1-J3) and beta/alpha-iS 1-2 class (J4-J6) motors; Kt = Ke in SI for an ideal machine]" causality="parameter" variability="fixed">
+      <Real unit="V.s/rad" start="0.6" min="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="motor[3].resistance" valueReference="1165" description="winding resistance R of motor 3 (equivalent DC motor; no inductance: L/R of a few ms is below the communication step) [default: estimate: copper loss at the rated torque of a few % of the rated output: J1-J3 (alpha-iS 8 class, ~8 N.m, ~2.5 kW) ~100 W at 13 A gives ~0.6 ohm; J4-J6 (beta/alpha-iS 1-2 class, ~1.5 N.m, ~0.5 kW) ~30 W at 2.5 A gives ~5 ohm]" causality="parameter" variability="fixed">
+      <Real unit="ohm" start="0.6" min="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="motor[4].torqueConstant" valueReference="1166" description="torque constant Kt of motor 4: motor[4].current = drive[4].torque / Kt [default: estimate: the winding is chosen so that the back-EMF at top speed fits the amplifier's DC bus (~300 V for FANUC's 200 V class): ~4000 rpm = 420 rad/s on every axis (AM100iB.md ratios and max speeds) with ~50 V left for R i gives Ke ~ 250 V / 420 rad/s ~ 0.6 V.s/rad, the same for the alpha-iS 8 class (J1-J3) and beta/alpha-iS 1-2 class (J4-J6) motors; Kt = Ke in SI for an ideal machine]" causality="parameter" variability="fixed">
+      <Real unit="N.m/A" start="0.6" min="0.000001"/>
+    </ScalarVariable>
+    <ScalarVariable name="motor[4].backEmfConstant" valueReference="1167" description="back-EMF constant Ke of motor 4: motor[4].voltage = R i + Ke motor[4].speed; Ke = Kt in SI for an ideal machine (otherwise the electrical energy is not drive work + copper loss) [default: estimate: the winding is chosen so that the back-EMF at top speed fits the amplifier's DC bus (~300 V for FANUC's 200 V class): ~4000 rpm = 420 rad/s on every axis (AM100iB.md ratios and max speeds) with ~50 V left for R i gives Ke ~ 250 V / 420 rad/s ~ 0.6 V.s/rad, the same for the alpha-iS 8 class (J1-J3) and beta/alpha-iS 1-2 class (J4-J6) motors; Kt = Ke in SI for an ideal machine]" causality="parameter" variability="fixed">
+      <Real unit="V.s/rad" start="0.6" min="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="motor[4].resistance" valueReference="1168" description="winding resistance R of motor 4 (equivalent DC motor; no inductance: L/R of a few ms is below the communication step) [default: estimate: copper loss at the rated torque of a few % of the rated output: J1-J3 (alpha-iS 8 class, ~8 N.m, ~2.5 kW) ~100 W at 13 A gives ~0.6 ohm; J4-J6 (beta/alpha-iS 1-2 class, ~1.5 N.m, ~0.5 kW) ~30 W at 2.5 A gives ~5 ohm]" causality="parameter" variability="fixed">
+      <Real unit="ohm" start="5" min="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="motor[5].torqueConstant" valueReference="1169" description="torque constant Kt of motor 5: motor[5].current = drive[5].torque / Kt [default: estimate: the winding is chosen so that the back-EMF at top speed fits the amplifier's DC bus (~300 V for FANUC's 200 V class): ~4000 rpm = 420 rad/s on every axis (AM100iB.md ratios and max speeds) with ~50 V left for R i gives Ke ~ 250 V / 420 rad/s ~ 0.6 V.s/rad, the same for the alpha-iS 8 class (J1-J3) and beta/alpha-iS 1-2 class (J4-J6) motors; Kt = Ke in SI for an ideal machine]" causality="parameter" variability="fixed">
+      <Real unit="N.m/A" start="0.6" min="0.000001"/>
+    </ScalarVariable>
+    <ScalarVariable name="motor[5].backEmfConstant" valueReference="1170" description="back-EMF constant Ke of motor 5: motor[5].voltage = R i + Ke motor[5].speed; Ke = Kt in SI for an ideal machine (otherwise the electrical energy is not drive work + copper loss) [default: estimate: the winding is chosen so that the back-EMF at top speed fits the amplifier's DC bus (~300 V for FANUC's 200 V class): ~4000 rpm = 420 rad/s on every axis (AM100iB.md ratios and max speeds) with ~50 V left for R i gives Ke ~ 250 V / 420 rad/s ~ 0.6 V.s/rad, the same for the alpha-iS 8 class (J1-J3) and beta/alpha-iS 1-2 class (J4-J6) motors; Kt = Ke in SI for an ideal machine]" causality="parameter" variability="fixed">
+      <Real unit="V.s/rad" start="0.6" min="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="motor[5].resistance" valueReference="1171" description="winding resistance R of motor 5 (equivalent DC motor; no inductance: L/R of a few ms is below the communication step) [default: estimate: copper loss at the rated torque of a few % of the rated output: J1-J3 (alpha-iS 8 class, ~8 N.m, ~2.5 kW) ~100 W at 13 A gives ~0.6 ohm; J4-J6 (beta/alpha-iS 1-2 class, ~1.5 N.m, ~0.5 kW) ~30 W at 2.5 A gives ~5 ohm]" causality="parameter" variability="fixed">
+      <Real unit="ohm" start="5" min="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="motor[6].torqueConstant" valueReference="1172" description="torque constant Kt of motor 6: motor[6].current = drive[6].torque / Kt [default: estimate: the winding is chosen so that the back-EMF at top speed fits the amplifier's DC bus (~300 V for FANUC's 200 V class): ~4000 rpm = 420 rad/s on every axis (AM100iB.md ratios and max speeds) with ~50 V left for R i gives Ke ~ 250 V / 420 rad/s ~ 0.6 V.s/rad, the same for the alpha-iS 8 class (J1-J3) and beta/alpha-iS 1-2 class (J4-J6) motors; Kt = Ke in SI for an ideal machine]" causality="parameter" variability="fixed">
+      <Real unit="N.m/A" start="0.6" min="0.000001"/>
+    </ScalarVariable>
+    <ScalarVariable name="motor[6].backEmfConstant" valueReference="1173" description="back-EMF constant Ke of motor 6: motor[6].voltage = R i + Ke motor[6].speed; Ke = Kt in SI for an ideal machine (otherwise the electrical energy is not drive work + copper loss) [default: estimate: the winding is chosen so that the back-EMF at top speed fits the amplifier's DC bus (~300 V for FANUC's 200 V class): ~4000 rpm = 420 rad/s on every axis (AM100iB.md ratios and max speeds) with ~50 V left for R i gives Ke ~ 250 V / 420 rad/s ~ 0.6 V.s/rad, the same for the alpha-iS 8 class (J1-J3) and beta/alpha-iS 1-2 class (J4-J6) motors; Kt = Ke in SI for an ideal machine]" causality="parameter" variability="fixed">
+      <Real unit="V.s/rad" start="0.6" min="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="motor[6].resistance" valueReference="1174" description="winding resistance R of motor 6 (equivalent DC motor; no inductance: L/R of a few ms is below the communication step) [default: estimate: copper loss at the rated torque of a few % of the rated output: J1-J3 (alpha-iS 8 class, ~8 N.m, ~2.5 kW) ~100 W at 13 A gives ~0.6 ohm; J4-J6 (beta/alpha-iS 1-2 class, ~1.5 N.m, ~0.5 kW) ~30 W at 2.5 A gives ~5 ohm]" causality="parameter" variability="fixed">
+      <Real unit="ohm" start="5" min="0"/>
+    </ScalarVariable>
     <ScalarVariable name="solver.step" valueReference="2000" description="internal RK4 step; each communication step ends exactly on its end time with a shorter last substep" causality="parameter" variability="fixed">
       <Real unit="s" start="0.001" min="0.0000001" max="0.1"/>
     </ScalarVariable>
@@ -813,20 +942,40 @@
       <Unknown index="59" dependencies="5" dependenciesKind="dependent"/>
       <Unknown index="60" dependencies="6" dependenciesKind="dependent"/>
       <Unknown index="61" dependencies="7" dependenciesKind="dependent"/>
-      <Unknown index="62" dependencies="" dependenciesKind=""/>
-      <Unknown index="63" dependencies="" dependenciesKind=""/>
-      <Unknown index="64" dependencies="" dependenciesKind=""/>
-      <Unknown index="65" dependencies="" dependenciesKind=""/>
-      <Unknown index="66" dependencies="" dependenciesKind=""/>
-      <Unknown index="67" dependencies="" dependenciesKind=""/>
-      <Unknown index="68" dependencies="" dependenciesKind=""/>
-      <Unknown index="69" dependencies="" dependenciesKind=""/>
-      <Unknown index="70" dependencies="" dependenciesKind=""/>
-      <Unknown index="71" dependencies="" dependenciesKind=""/>
-      <Unknown index="72" dependencies="" dependenciesKind=""/>
-      <Unknown index="73" dependencies="" dependenciesKind=""/>
-      <Unknown index="74" dependencies="" dependenciesKind=""/>
-      <Unknown index="75" dependencies="" dependenciesKind=""/>
+      <Unknown index="62" dependencies="2" dependenciesKind="dependent"/>
+      <Unknown index="63" dependencies="3" dependenciesKind="dependent"/>
+      <Unknown index="64" dependencies="4" dependenciesKind="dependent"/>
+      <Unknown index="65" dependencies="5" dependenciesKind="dependent"/>
+      <Unknown index="66" dependencies="6" dependenciesKind="dependent"/>
+      <Unknown index="67" dependencies="7" dependenciesKind="dependent"/>
+      <Unknown index="68" dependencies="2" dependenciesKind="dependent"/>
+      <Unknown index="69" dependencies="3" dependenciesKind="dependent"/>
+      <Unknown index="70" dependencies="4" dependenciesKind="dependent"/>
+      <Unknown index="71" dependencies="5" dependenciesKind="dependent"/>
+      <Unknown index="72" dependencies="6" dependenciesKind="dependent"/>
+      <Unknown index="73" dependencies="7" dependenciesKind="dependent"/>
+      <Unknown index="74" dependencies="2" dependenciesKind="dependent"/>
+      <Unknown index="75" dependencies="3" dependenciesKind="dependent"/>
+      <Unknown index="76" dependencies="4" dependenciesKind="dependent"/>
+      <Unknown index="77" dependencies="5" dependenciesKind="dependent"/>
+      <Unknown index="78" dependencies="6" dependenciesKind="dependent"/>
+      <Unknown index="79" dependencies="7" dependenciesKind="dependent"/>
+      <Unknown index="80" dependencies="" dependenciesKind=""/>
+      <Unknown index="81" dependencies="" dependenciesKind=""/>
+      <Unknown index="82" dependencies="" dependenciesKind=""/>
+      <Unknown index="83" dependencies="" dependenciesKind=""/>
+      <Unknown index="84" dependencies="" dependenciesKind=""/>
+      <Unknown index="85" dependencies="" dependenciesKind=""/>
+      <Unknown index="86" dependencies="" dependenciesKind=""/>
+      <Unknown index="87" dependencies="" dependenciesKind=""/>
+      <Unknown index="88" dependencies="" dependenciesKind=""/>
+      <Unknown index="89" dependencies="" dependenciesKind=""/>
+      <Unknown index="90" dependencies="" dependenciesKind=""/>
+      <Unknown index="91" dependencies="" dependenciesKind=""/>
+      <Unknown index="92" dependencies="" dependenciesKind=""/>
+      <Unknown index="93" dependencies="" dependenciesKind=""/>
+      <Unknown index="94" dependencies="" dependenciesKind=""/>
+      <Unknown index="95" dependencies="" dependenciesKind=""/>
     </Outputs>
     <InitialUnknowns>
       <Unknown index="26"/>
@@ -879,6 +1028,26 @@
       <Unknown index="73"/>
       <Unknown index="74"/>
       <Unknown index="75"/>
+      <Unknown index="76"/>
+      <Unknown index="77"/>
+      <Unknown index="78"/>
+      <Unknown index="79"/>
+      <Unknown index="80"/>
+      <Unknown index="81"/>
+      <Unknown index="82"/>
+      <Unknown index="83"/>
+      <Unknown index="84"/>
+      <Unknown index="85"/>
+      <Unknown index="86"/>
+      <Unknown index="87"/>
+      <Unknown index="88"/>
+      <Unknown index="89"/>
+      <Unknown index="90"/>
+      <Unknown index="91"/>
+      <Unknown index="92"/>
+      <Unknown index="93"/>
+      <Unknown index="94"/>
+      <Unknown index="95"/>
     </InitialUnknowns>
   </ModelStructure>
 </fmiModelDescription>

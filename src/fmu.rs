@@ -9,8 +9,9 @@
 //! | 101.., 111.. | inputs `drive[i].torque`, `drive[i].friction` |
 //! | 201.., 211.., 221.., 231.. | `joint[i].angle`, `.speed`, `.acceleration`, `.torque` |
 //! | 301.., 311.., 321.., 331.. | `motor[i].torque`, `.angle`, `.speed`, `.power` |
+//! | 341.., 351.., 361.. | `motor[i].current`, `.voltage`, `.electricalPower` |
 //! | 400..408 | `tcp.x/y/z`, `tcp.w/p/r`, `tcp.vx/vy/vz` |
-//! | 500..504 | energies |
+//! | 500..506 | energies |
 //! | 1000 + k | row k of [`parameter_table`] |
 //! | 2000, 2001 | `solver.step`, `hardStops.enabled` |
 
@@ -21,6 +22,7 @@ use crate::robot::drive::MotorInputs;
 use crate::robot::energy::{kinetic_energy, potential_energy};
 use crate::robot::joints::{controller_to_physical, physical_to_controller};
 use crate::robot::kinematics::{tcp_pose, tcp_velocity, wpr_from_rotation};
+use crate::robot::motor::electrics;
 use crate::robot::params::{parameter_table, ParamSpec, Quantity, RobotParams};
 use crate::robot::system::RobotSystem;
 use crate::robot::{Vec3, Vec6, N_JOINTS};
@@ -45,6 +47,9 @@ const VR_MOTOR_TORQUE: u32 = 300;
 const VR_MOTOR_ANGLE: u32 = 310;
 const VR_MOTOR_SPEED: u32 = 320;
 const VR_MOTOR_POWER: u32 = 330;
+const VR_MOTOR_CURRENT: u32 = 340;
+const VR_MOTOR_VOLTAGE: u32 = 350;
+const VR_MOTOR_ELECTRICAL_POWER: u32 = 360;
 const VR_TCP: u32 = 400;
 const VR_ENERGY: u32 = 500;
 const VR_PARAMETER: u32 = 1000;
@@ -62,13 +67,16 @@ const TCP_NAMES: [(&str, &str); 9] = [
     ("tcp.vy", "y of the TCP linear velocity in WORLD"),
     ("tcp.vz", "z of the TCP linear velocity in WORLD"),
 ];
-const ENERGY_NAMES: [(&str, &str); 5] = [
+const ENERGY_NAMES: [(&str, &str); N_ENERGIES] = [
     ("drives.energy", "work done by the six driving torques on the motor shafts since the start"),
     ("friction.energy", "energy dissipated by friction since the start: internal friction model minus the work of the drive[i].friction inputs"),
     ("stops.work", "work done on the arm by the hard stops since the start (their spring energy included): drives.energy - friction.energy + stops.work = change of kinetic + potential energy"),
     ("robot.kineticEnergy", "kinetic energy of links, payload and motor rotors"),
     ("robot.potentialEnergy", "gravitational potential energy of links and payload, zero at the WORLD origin"),
+    ("drives.electricalEnergy", "electrical energy drawn by the six motors since the start (u i integrated): drives.energy + drives.copperLoss when backEmfConstant = torqueConstant"),
+    ("drives.copperLoss", "energy lost in the six motors' windings since the start (R i^2 integrated)"),
 ];
+const N_ENERGIES: usize = 7;
 
 // ---- units ----
 const fn base(kg: i32, m: i32, s: i32, rad: i32) -> BaseUnit {
@@ -89,6 +97,14 @@ const U_INERTIA: Unit = Unit { name: "kg.m2", base: base(1, 2, 0, 0), display: N
 const U_DAMPING: Unit = Unit { name: "N.m.s/rad", base: base(1, 2, -1, -1), display: None };
 const U_STIFFNESS: Unit = Unit { name: "N.m/rad", base: base(1, 2, -2, -1), display: None };
 const U_ACCELERATION: Unit = Unit { name: "m/s2", base: base(0, 1, -2, 0), display: None };
+const fn electric(kg: i32, m: i32, s: i32, a: i32, rad: i32) -> BaseUnit {
+    BaseUnit { kg, m, s, a, rad }
+}
+const U_CURRENT: Unit = Unit { name: "A", base: electric(0, 0, 0, 1, 0), display: None };
+const U_VOLTAGE: Unit = Unit { name: "V", base: electric(1, 2, -3, -1, 0), display: None };
+const U_RESISTANCE: Unit = Unit { name: "ohm", base: electric(1, 2, -3, -2, 0), display: None };
+const U_TORQUE_CONSTANT: Unit = Unit { name: "N.m/A", base: electric(1, 2, -2, -1, 0), display: None };
+const U_BACK_EMF_CONSTANT: Unit = Unit { name: "V.s/rad", base: electric(1, 2, -2, -1, -1), display: None };
 
 fn unit_of(q: Quantity) -> Option<Unit> {
     Some(match q {
@@ -101,6 +117,9 @@ fn unit_of(q: Quantity) -> Option<Unit> {
         Quantity::RotationalDamping => U_DAMPING,
         Quantity::RotationalStiffness => U_STIFFNESS,
         Quantity::Acceleration => U_ACCELERATION,
+        Quantity::TorqueConstant => U_TORQUE_CONSTANT,
+        Quantity::BackEmfConstant => U_BACK_EMF_CONSTANT,
+        Quantity::Resistance => U_RESISTANCE,
         Quantity::Ratio => return None,
     })
 }
@@ -116,8 +135,11 @@ struct Outputs {
     motor_angle: Vec6,
     motor_speed: Vec6,
     motor_power: Vec6,
+    motor_current: Vec6,
+    motor_voltage: Vec6,
+    motor_electrical_power: Vec6,
     tcp: [f64; 9],
-    energy: [f64; 5],
+    energy: [f64; N_ENERGIES],
 }
 
 impl Outputs {
@@ -132,8 +154,11 @@ impl Outputs {
             motor_angle: n,
             motor_speed: n,
             motor_power: n,
+            motor_current: n,
+            motor_voltage: n,
+            motor_electrical_power: n,
             tcp: [f64::NAN; 9],
-            energy: [f64::NAN; 5],
+            energy: [f64::NAN; N_ENERGIES],
         }
     };
 
@@ -151,6 +176,7 @@ impl Outputs {
         let wpr = wpr_from_rotation(&pose.rotation);
         let (v, _) = tcp_velocity(p, &state.theta, &state.theta_dot);
         let potential = potential_energy(p, &system.model, &state.theta);
+        let el: [_; N_JOINTS] = std::array::from_fn(|i| electrics(&p.motors[i], inputs.drive_torque[i], e.drive.motor_speed[i]));
         Outputs {
             joint_angle: physical_to_controller(&state.theta),
             joint_speed: physical_to_controller(&state.theta_dot),
@@ -160,6 +186,9 @@ impl Outputs {
             motor_angle: state.theta.component_mul(&ratio),
             motor_speed: e.drive.motor_speed,
             motor_power: inputs.drive_torque.component_mul(&e.drive.motor_speed),
+            motor_current: Vec6::from_fn(|i, _| el[i].current),
+            motor_voltage: Vec6::from_fn(|i, _| el[i].voltage),
+            motor_electrical_power: Vec6::from_fn(|i, _| el[i].power),
             tcp: [pose.position.x, pose.position.y, pose.position.z, wpr.x, wpr.y, wpr.z, v.x, v.y, v.z],
             energy: [
                 state.drive_work,
@@ -167,6 +196,8 @@ impl Outputs {
                 state.stop_work,
                 kinetic_energy(&system.model, &state.theta, &state.theta_dot),
                 potential,
+                state.electrical_energy,
+                state.copper_loss,
             ],
         }
     }
@@ -247,7 +278,7 @@ impl RobotFmu {
             }
         }
         let o = &self.outputs;
-        let blocks: [(u32, &Vec6); 8] = [
+        let blocks: [(u32, &Vec6); 11] = [
             (VR_JOINT_ANGLE, &o.joint_angle),
             (VR_JOINT_SPEED, &o.joint_speed),
             (VR_JOINT_ACCELERATION, &o.joint_acceleration),
@@ -256,6 +287,9 @@ impl RobotFmu {
             (VR_MOTOR_ANGLE, &o.motor_angle),
             (VR_MOTOR_SPEED, &o.motor_speed),
             (VR_MOTOR_POWER, &o.motor_power),
+            (VR_MOTOR_CURRENT, &o.motor_current),
+            (VR_MOTOR_VOLTAGE, &o.motor_voltage),
+            (VR_MOTOR_ELECTRICAL_POWER, &o.motor_electrical_power),
         ];
         for (base, values) in blocks {
             if let Some(i) = axis_of(vr, base) {
@@ -265,7 +299,7 @@ impl RobotFmu {
         if (VR_TCP..VR_TCP + 9).contains(&vr) {
             return Some(o.tcp[(vr - VR_TCP) as usize]);
         }
-        if (VR_ENERGY..VR_ENERGY + 5).contains(&vr) {
+        if (VR_ENERGY..VR_ENERGY + N_ENERGIES as u32).contains(&vr) {
             return Some(o.energy[(vr - VR_ENERGY) as usize]);
         }
         None
@@ -298,8 +332,9 @@ impl FmuModel for RobotFmu {
     const MODEL_NAME: &'static str = "Fanuc AM100iB";
     const DESCRIPTION: &'static str = "Fanuc AM100iB (ARC Mate 100iB) six-axis arc-welding robot: rigid-body dynamics \
 with gear, rotor inertia and friction per axis; driving and friction torques on the motor shafts in; joint and motor \
-kinematics, member and motor loading torques, TCP pose and energies out.";
-    const STATE_FORMAT_VERSION: u32 = 1;
+kinematics, member and motor loading torques, motor currents, voltages and electrical power (equivalent DC \
+motors), TCP pose and energies out.";
+    const STATE_FORMAT_VERSION: u32 = 2;
 
     fn variables() -> Vec<Variable> {
         use Causality::*;
@@ -315,7 +350,7 @@ kinematics, member and motor loading torques, TCP pose and energies out.";
         }
         let j3 = |i: u32| if i == 3 { " (controller convention: forearm relative to the horizontal; physical J3 axis = J2 + J3)" } else { "" };
         type Block = (u32, &'static str, Unit, &'static str, bool);
-        let blocks: [Block; 8] = [
+        let blocks: [Block; 11] = [
             (VR_JOINT_ANGLE, "joint[{i}].angle", U_ANGLE, "angle of J{i}{c}; its start value is the initial angle", false),
             (VR_JOINT_SPEED, "joint[{i}].speed", U_ANGULAR_VELOCITY, "speed of J{i}{c}; its start value is the initial speed", false),
             (VR_JOINT_ACCELERATION, "joint[{i}].acceleration", U_ANGULAR_ACCELERATION, "acceleration of J{i}{c}", true),
@@ -324,6 +359,9 @@ kinematics, member and motor loading torques, TCP pose and energies out.";
             (VR_MOTOR_ANGLE, "motor[{i}].angle", U_ANGLE, "angle of motor shaft {i}: drive[{i}].ratio times physical joint angle {i}", false),
             (VR_MOTOR_SPEED, "motor[{i}].speed", U_ANGULAR_VELOCITY, "speed of motor shaft {i}", false),
             (VR_MOTOR_POWER, "motor[{i}].power", U_POWER, "mechanical power of motor {i}: drive[{i}].torque times motor[{i}].speed", true),
+            (VR_MOTOR_CURRENT, "motor[{i}].current", U_CURRENT, "current of motor {i} (equivalent DC motor): drive[{i}].torque / motor[{i}].torqueConstant", true),
+            (VR_MOTOR_VOLTAGE, "motor[{i}].voltage", U_VOLTAGE, "terminal voltage of motor {i} (equivalent DC motor, no inductance): motor[{i}].resistance * motor[{i}].current + motor[{i}].backEmfConstant * motor[{i}].speed", true),
+            (VR_MOTOR_ELECTRICAL_POWER, "motor[{i}].electricalPower", U_POWER, "electrical power drawn by motor {i}: motor[{i}].voltage * motor[{i}].current (copper loss plus mechanical power when Ke = Kt)", true),
         ];
         for (base, name, unit, desc, feedthrough) in blocks {
             for i in 1..=N_JOINTS as u32 {
@@ -339,7 +377,9 @@ kinematics, member and motor loading torques, TCP pose and energies out.";
                     exact_start.then_some(0.0),
                 );
                 if feedthrough {
-                    var.input_dependencies = if base == VR_MOTOR_POWER { vec![VR_DRIVE_TORQUE + i] } else { inputs.clone() };
+                    // Motor power and electrics depend on their own driving torque only (the speed is state).
+                    let own_torque = matches!(base, VR_MOTOR_POWER | VR_MOTOR_CURRENT | VR_MOTOR_VOLTAGE | VR_MOTOR_ELECTRICAL_POWER);
+                    var.input_dependencies = if own_torque { vec![VR_DRIVE_TORQUE + i] } else { inputs.clone() };
                 }
                 v.push(var);
             }
@@ -547,13 +587,15 @@ kinematics, member and motor loading torques, TCP pose and energies out.";
         put(self.state.drive_work);
         put(self.state.friction_loss);
         put(self.state.stop_work);
+        put(self.state.electrical_energy);
+        put(self.state.copper_loss);
         put(self.time);
         put(if self.initialized { 1.0 } else { 0.0 });
     }
 
     fn deserialize_state(bytes: &[u8]) -> Result<Self, ModelError> {
         let table: Arc<[ParamSpec]> = parameter_table().into();
-        let expected = 8 * (table.len() + 2 + 6 * N_JOINTS + 5);
+        let expected = 8 * (table.len() + 2 + 6 * N_JOINTS + 7);
         if bytes.len() != expected {
             return Err(ModelError(format!("robot state has {} bytes, expected {expected}", bytes.len())));
         }
@@ -567,7 +609,15 @@ kinematics, member and motor loading torques, TCP pose and energies out.";
         let solver_step = next();
         let mut six = || Vec6::from_fn(|_, _| next());
         let (start_angle, start_speed, drive_torque, friction_torque, theta, theta_dot) = (six(), six(), six(), six(), six(), six());
-        let state = State { theta, theta_dot, drive_work: next(), friction_loss: next(), stop_work: next() };
+        let state = State {
+            theta,
+            theta_dot,
+            drive_work: next(),
+            friction_loss: next(),
+            stop_work: next(),
+            electrical_energy: next(),
+            copper_loss: next(),
+        };
         let time = next();
         let initialized = next() != 0.0;
         let mut m = RobotFmu {

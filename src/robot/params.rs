@@ -97,6 +97,18 @@ pub struct DriveParams {
     pub coulomb_speed: f64,
 }
 
+/// The electrical side of one servo motor, as an equivalent DC motor in SI units
+/// (see [`super::motor`]).
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct MotorParams {
+    /// Torque constant Kt (N.m/A): electromagnetic torque per ampere.
+    pub torque_constant: f64,
+    /// Back-EMF constant Ke (V.s/rad); equal to Kt for an ideal machine.
+    pub back_emf_constant: f64,
+    /// Winding resistance R (ohm).
+    pub resistance: f64,
+}
+
 /// Range and hard stop of one joint, in controller angles.
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct JointLimits {
@@ -131,6 +143,7 @@ pub struct RobotParams {
     /// Payload carried by link 6; centre of mass and inertia in the flange frame.
     pub payload: Inertial,
     pub drives: [DriveParams; N_JOINTS],
+    pub motors: [MotorParams; N_JOINTS],
     pub limits: [JointLimits; N_JOINTS],
     /// Hard stops at the joint limits on or off.
     pub hard_stops: bool,
@@ -162,6 +175,10 @@ const LINK_COMS: [[f64; 3]; N_JOINTS] = [
 ];
 const RATIOS: [f64; N_JOINTS] = [160.0, 150.0, 140.0, 60.0, 60.0, 46.0];
 const ROTOR_INERTIAS: [f64; N_JOINTS] = [1.0e-3, 1.0e-3, 1.0e-3, 1.5e-4, 1.5e-4, 1.5e-4];
+/// Torque (= back-EMF) constant (N.m/A = V.s/rad) and winding resistance (ohm) of the
+/// equivalent DC motors; the reasoning is in SRC_TORQUE_CONSTANT and SRC_RESISTANCE.
+const TORQUE_CONSTANTS: [f64; N_JOINTS] = [0.6; N_JOINTS];
+const RESISTANCES: [f64; N_JOINTS] = [0.6, 0.6, 0.6, 5.0, 5.0, 5.0];
 const LIMITS_DEG: [[f64; 3]; N_JOINTS] = [
     [-170.0, 170.0, 150.0],
     [-90.0, 160.0, 160.0],
@@ -192,6 +209,11 @@ impl Default for RobotParams {
                 coulomb_speed: 10.0,
             }
         });
+        let motors = std::array::from_fn(|i| MotorParams {
+            torque_constant: TORQUE_CONSTANTS[i],
+            back_emf_constant: TORQUE_CONSTANTS[i],
+            resistance: RESISTANCES[i],
+        });
         let limits = std::array::from_fn(|i| {
             let [lo, hi, speed] = LIMITS_DEG[i];
             let reflected = RATIOS[i] * RATIOS[i] * ROTOR_INERTIAS[i];
@@ -217,6 +239,7 @@ impl Default for RobotParams {
             links,
             payload: Inertial { mass: 0.0, com: Vec3::zeros(), inertia: Inertia::ZERO },
             drives,
+            motors,
             limits,
             hard_stops: true,
             gravity: Vec3::new(0.0, 0.0, -STANDARD_GRAVITY),
@@ -237,6 +260,12 @@ pub enum Quantity {
     RotationalDamping,
     RotationalStiffness,
     Acceleration,
+    /// N.m/A
+    TorqueConstant,
+    /// V.s/rad
+    BackEmfConstant,
+    /// ohm
+    Resistance,
     /// Gear ratios.
     Ratio,
 }
@@ -256,6 +285,9 @@ pub enum ParamId {
     Viscous(usize),
     Coulomb(usize),
     CoulombSpeed(usize),
+    TorqueConstant(usize),
+    BackEmfConstant(usize),
+    Resistance(usize),
     LowerLimit(usize),
     UpperLimit(usize),
     MaxSpeed(usize),
@@ -296,6 +328,12 @@ const SRC_VISCOUS: &str =
 const SRC_COULOMB: &str = "estimate: ~4 % of the servo's rated torque (J1-J3 ~8 N.m, J4-J6 ~1.5 N.m)";
 const SRC_COULOMB_SPEED: &str =
     "choice: 10 rad/s (~95 rpm, 2 % of top speed) keeps the friction smooth enough for the default step";
+const SRC_TORQUE_CONSTANT: &str = "estimate: the winding is chosen so that the back-EMF at top speed fits the amplifier's DC bus \
+     (~300 V for FANUC's 200 V class): ~4000 rpm = 420 rad/s on every axis (AM100iB.md ratios and max speeds) with ~50 V left \
+     for R i gives Ke ~ 250 V / 420 rad/s ~ 0.6 V.s/rad, the same for the alpha-iS 8 class (J1-J3) and beta/alpha-iS 1-2 class \
+     (J4-J6) motors; Kt = Ke in SI for an ideal machine";
+const SRC_RESISTANCE: &str = "estimate: copper loss at the rated torque of a few % of the rated output: J1-J3 (alpha-iS 8 class, \
+     ~8 N.m, ~2.5 kW) ~100 W at 13 A gives ~0.6 ohm; J4-J6 (beta/alpha-iS 1-2 class, ~1.5 N.m, ~0.5 kW) ~30 W at 2.5 A gives ~5 ohm";
 const SRC_STOP: &str = "choice: 15 Hz, damping ratio 0.7 against the reflected rotor inertia N^2 Jm; stable at the default step";
 const SRC_GRAVITY: &str = "standard gravity, floor mounting";
 const SRC_PAYLOAD: &str = "default: no payload (the paper's tests are at the bare flange)";
@@ -303,6 +341,8 @@ const SRC_TOOL: &str = "default: TCP at the flange centre, as in the paper's tes
 
 /// Gear ratios below 1 would be speed increasers, not the reducers of a robot axis.
 pub const MIN_RATIO: f64 = 1.0;
+/// A torque constant of 0 would need an infinite current for any torque.
+pub const MIN_TORQUE_CONSTANT: f64 = 1e-6;
 /// Below 1e-6 rad/s the smoothed Coulomb friction is a step for any practical solver step.
 pub const MIN_COULOMB_SPEED: f64 = 1e-6;
 
@@ -392,6 +432,12 @@ pub fn parameter_table() -> Vec<ParamSpec> {
     for (a, an) in ["w", "p", "r"].iter().enumerate() {
         row(ParamId::ToolOrientation(a), format!("tool.{an}"), Quantity::Angle, format!("Fanuc {} of the tool frame relative to the flange frame", an.to_uppercase()), SRC_TOOL, None);
     }
+    for m in 0..N_JOINTS {
+        let n = m + 1;
+        row(ParamId::TorqueConstant(m), format!("motor[{n}].torqueConstant"), Quantity::TorqueConstant, format!("torque constant Kt of motor {n}: motor[{n}].current = drive[{n}].torque / Kt"), SRC_TORQUE_CONSTANT, Some(MIN_TORQUE_CONSTANT));
+        row(ParamId::BackEmfConstant(m), format!("motor[{n}].backEmfConstant"), Quantity::BackEmfConstant, format!("back-EMF constant Ke of motor {n}: motor[{n}].voltage = R i + Ke motor[{n}].speed; Ke = Kt in SI for an ideal machine (otherwise the electrical energy is not drive work + copper loss)"), SRC_TORQUE_CONSTANT, Some(0.0));
+        row(ParamId::Resistance(m), format!("motor[{n}].resistance"), Quantity::Resistance, format!("winding resistance R of motor {n} (equivalent DC motor; no inductance: L/R of a few ms is below the communication step)"), SRC_RESISTANCE, Some(0.0));
+    }
     t
 }
 
@@ -411,6 +457,9 @@ impl RobotParams {
             ParamId::Viscous(d) => self.drives[d].viscous,
             ParamId::Coulomb(d) => self.drives[d].coulomb,
             ParamId::CoulombSpeed(d) => self.drives[d].coulomb_speed,
+            ParamId::TorqueConstant(m) => self.motors[m].torque_constant,
+            ParamId::BackEmfConstant(m) => self.motors[m].back_emf_constant,
+            ParamId::Resistance(m) => self.motors[m].resistance,
             ParamId::LowerLimit(j) => self.limits[j].lower,
             ParamId::UpperLimit(j) => self.limits[j].upper,
             ParamId::MaxSpeed(j) => self.limits[j].max_speed,
@@ -451,6 +500,9 @@ impl RobotParams {
             ParamId::Viscous(d) => &mut self.drives[d].viscous,
             ParamId::Coulomb(d) => &mut self.drives[d].coulomb,
             ParamId::CoulombSpeed(d) => &mut self.drives[d].coulomb_speed,
+            ParamId::TorqueConstant(m) => &mut self.motors[m].torque_constant,
+            ParamId::BackEmfConstant(m) => &mut self.motors[m].back_emf_constant,
+            ParamId::Resistance(m) => &mut self.motors[m].resistance,
             ParamId::LowerLimit(j) => &mut self.limits[j].lower,
             ParamId::UpperLimit(j) => &mut self.limits[j].upper,
             ParamId::MaxSpeed(j) => &mut self.limits[j].max_speed,

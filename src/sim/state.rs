@@ -1,10 +1,11 @@
 //! What the integrator carries from step to step.
 
 use crate::robot::drive::MotorInputs;
+use crate::robot::motor::electrics;
 use crate::robot::system::{Evaluation, RobotSystem};
 use crate::robot::{Vec6, N_JOINTS};
 
-/// The continuous state: physical joint angles and speeds, plus three energy integrals
+/// The continuous state: physical joint angles and speeds, plus five energy integrals
 /// integrated with the same scheme so that they are consistent with the motion.
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct State {
@@ -19,6 +20,10 @@ pub struct State {
     pub friction_loss: f64,
     /// Work done on the arm by the hard stops since the start (J).
     pub stop_work: f64,
+    /// Electrical energy drawn by the six motors since the start (J), `u i` integrated.
+    pub electrical_energy: f64,
+    /// Copper loss of the six motors since the start (J), `R i^2` integrated.
+    pub copper_loss: f64,
 }
 
 /// Time derivative of a [`State`].
@@ -29,11 +34,13 @@ pub struct Rate {
     pub drive_power: f64,
     pub friction_power: f64,
     pub stop_power: f64,
+    pub electrical_power: f64,
+    pub copper_power: f64,
 }
 
 impl State {
     pub fn at_rest(theta: Vec6, theta_dot: Vec6) -> Self {
-        State { theta, theta_dot, drive_work: 0.0, friction_loss: 0.0, stop_work: 0.0 }
+        State { theta, theta_dot, drive_work: 0.0, friction_loss: 0.0, stop_work: 0.0, electrical_energy: 0.0, copper_loss: 0.0 }
     }
 
     /// `self + h * rate`.
@@ -45,6 +52,8 @@ impl State {
             drive_work: self.drive_work + rate.drive_power * h,
             friction_loss: self.friction_loss + rate.friction_power * h,
             stop_work: self.stop_work + rate.stop_power * h,
+            electrical_energy: self.electrical_energy + rate.electrical_power * h,
+            copper_loss: self.copper_loss + rate.copper_power * h,
         }
     }
 
@@ -53,6 +62,8 @@ impl State {
             && self.drive_work.is_finite()
             && self.friction_loss.is_finite()
             && self.stop_work.is_finite()
+            && self.electrical_energy.is_finite()
+            && self.copper_loss.is_finite()
     }
 }
 
@@ -63,10 +74,14 @@ impl Rate {
         let e = system.evaluate(&state.theta, &state.theta_dot, inputs)?;
         let mut drive_power = 0.0;
         let mut friction_power = 0.0;
+        let (mut electrical_power, mut copper_power) = (0.0, 0.0);
         for i in 0..N_JOINTS {
             let w = e.drive.motor_speed[i];
             drive_power += inputs.drive_torque[i] * w;
             friction_power += (e.drive.friction[i] - inputs.friction_torque[i]) * w;
+            let el = electrics(&system.params.motors[i], inputs.drive_torque[i], w);
+            electrical_power += el.power;
+            copper_power += el.copper_loss;
         }
         let rate = Rate {
             theta: state.theta_dot,
@@ -74,6 +89,8 @@ impl Rate {
             drive_power,
             friction_power,
             stop_power: e.stop_torque.dot(&state.theta_dot),
+            electrical_power,
+            copper_power,
         };
         Some((rate, e))
     }
@@ -89,6 +106,8 @@ impl Rate {
             drive_power: mix1(a.drive_power, b.drive_power, c.drive_power, d.drive_power),
             friction_power: mix1(a.friction_power, b.friction_power, c.friction_power, d.friction_power),
             stop_power: mix1(a.stop_power, b.stop_power, c.stop_power, d.stop_power),
+            electrical_power: mix1(a.electrical_power, b.electrical_power, c.electrical_power, d.electrical_power),
+            copper_power: mix1(a.copper_power, b.copper_power, c.copper_power, d.copper_power),
         }
     }
 }

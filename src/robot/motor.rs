@@ -1,0 +1,63 @@
+//! The electrical side of each servo motor.
+//!
+//! The FANUC alpha-iS / beta-iS servos are permanent-magnet synchronous motors fed by a
+//! current-controlled inverter. Seen from the field-oriented (q-axis) current loop they
+//! behave as an equivalent DC motor, in SI units and power-invariant, so that
+//! `u i` is the electrical power the amplifier delivers to the motor:
+//!
+//! - `i = tau_drive / Kt`: the driving torque input `drive[i].torque` is the motor's
+//!   electromagnetic torque, so the current is the one that produces it;
+//! - `u = R i + Ke w`, `w` the motor shaft speed: resistive drop plus back-EMF;
+//! - `p = u i = R i^2 + (Ke / Kt) tau_drive w`: copper loss plus (for `Ke = Kt`) the
+//!   mechanical power `tau_drive w` of the drive.
+//!
+//! For an ideal machine `Ke = Kt` in SI units (N.m/A = V.s/rad): energy conversion is
+//! lossless apart from the copper. Both are parameters so that identified values can be
+//! entered as measured (a catalogue's Kt per A rms and Ke per V/1000 rpm line to line must
+//! first be converted to this SI, power-invariant equivalent); with `Ke != Kt` the
+//! electrical energy differs from drive work + copper loss by `(Ke / Kt - 1)` times the
+//! drive work, which no real motor does.
+//!
+//! No inductance: the electrical time constant `L / R` of these servos is a few
+//! milliseconds, below the default communication step (10 ms), and the current loop of the
+//! amplifier settles faster still, so the current follows the torque demand within a step.
+//! No iron or inverter losses (the mechanical friction is in
+//! [`super::drive`]); no voltage or current limits (the model reports what a demand needs).
+
+use super::params::MotorParams;
+
+/// Electrical quantities of one motor at one instant.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Electrics {
+    /// A
+    pub current: f64,
+    /// V
+    pub voltage: f64,
+    /// Electrical power drawn, `u i` (W).
+    pub power: f64,
+    /// Copper loss `R i^2` (W).
+    pub copper_loss: f64,
+}
+
+/// The electrics of motor `m` producing `drive_torque` (N.m) at `motor_speed` (rad/s).
+#[inline]
+pub fn electrics(m: &MotorParams, drive_torque: f64, motor_speed: f64) -> Electrics {
+    let current = drive_torque / m.torque_constant;
+    let voltage = m.resistance * current + m.back_emf_constant * motor_speed;
+    Electrics { current, voltage, power: voltage * current, copper_loss: m.resistance * current * current }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn power_is_copper_loss_plus_mechanical_power_for_ke_equal_kt() {
+        let m = MotorParams { torque_constant: 0.7, back_emf_constant: 0.7, resistance: 0.9 };
+        let (tau, w) = (3.5, -120.0);
+        let e = electrics(&m, tau, w);
+        assert_eq!(e.current, 5.0);
+        assert!((e.voltage - (0.9 * 5.0 - 0.7 * 120.0)).abs() < 1e-12);
+        assert!((e.power - (e.copper_loss + tau * w)).abs() < 1e-12 * e.power.abs());
+    }
+}

@@ -2,15 +2,11 @@
 //! one instance of the real [`RobotFmu`] behind the generic C API
 //! `fanuc_am100ib::fmi2::api::*::<RobotFmu>`, with its own message log.
 //!
-//! Test logger: as in `tests/c_api.rs`, a non-variadic `extern "C"` function
-//! taking the one `char*` argument of the format `"%s"` as a sixth parameter,
-//! transmuted to the variadic pointer type (same passing on the System V
-//! x86-64 and Linux AArch64 ABIs; the test files are `cfg`-ed off on Apple arm64).
+//! The test logger and message log are those of `tests/fmi_host/` (the generic host).
 #![allow(dead_code)]
 
-use std::ffi::{c_char, CStr, CString};
+use std::ffi::{c_char, CString};
 use std::ptr::null_mut;
-use std::sync::Mutex;
 
 use fanuc_am100ib::fmi2::api;
 use fanuc_am100ib::fmi2::state_machine::State;
@@ -22,41 +18,10 @@ use fmi2Status::*;
 
 pub type R = RobotFmu;
 
-#[derive(Debug, Clone)]
-pub struct Msg {
-    pub status: fmi2Status,
-    pub category: String,
-    pub text: String,
-}
-
-#[derive(Default)]
-pub struct Log(Mutex<Vec<Msg>>);
-
-unsafe extern "C" fn test_logger(
-    env: fmi2ComponentEnvironment,
-    _instance: fmi2String,
-    status: fmi2Status,
-    category: fmi2String,
-    format: fmi2String,
-    arg: *const c_char,
-) {
-    let s = |p: *const c_char| CStr::from_ptr(p).to_string_lossy().into_owned();
-    assert_eq!(s(format), "%s");
-    let log = &*(env as *const Log);
-    log.0.lock().unwrap().push(Msg { status, category: s(category), text: s(arg) });
-}
-
-fn logger() -> fmi2CallbackLogger {
-    type Fixed =
-        unsafe extern "C" fn(fmi2ComponentEnvironment, fmi2String, fmi2Status, fmi2String, fmi2String, *const c_char);
-    // SAFETY: see the module docs (one `char*` argument after the format).
-    Some(unsafe {
-        std::mem::transmute::<
-            Fixed,
-            unsafe extern "C" fn(fmi2ComponentEnvironment, fmi2String, fmi2Status, fmi2String, fmi2String, ...),
-        >(test_logger)
-    })
-}
+// The logger and its message log are the generic host's (tests/fmi_host/).
+#[path = "../fmi_host/mod.rs"]
+mod fmi_host;
+pub use fmi_host::{Log, Msg};
 
 /// The variable table sorted by value reference.
 pub fn variables() -> Vec<Variable> {
@@ -93,13 +58,7 @@ impl Fmu {
     pub fn new(name: &str) -> Fmu {
         let log = Box::<Log>::default();
         let name = CString::new(name).unwrap();
-        let functions = fmi2CallbackFunctions {
-            logger: logger(),
-            allocateMemory: None,
-            freeMemory: None,
-            stepFinished: None,
-            componentEnvironment: &*log as *const Log as *mut _,
-        };
+        let functions = fmi_host::callbacks(&log);
         let g = CString::new(guid::<R>()).unwrap();
         let res = c"file:///tmp/resources";
         let c = unsafe {

@@ -1,10 +1,12 @@
 //! Fanuc AM100iB (ARC Mate 100iB) as an FMI 2.0 co-simulation FMU.
 //!
 //! - [`robot`]: physics only (parameters, kinematics, dynamics, drive train).
+//! - [`control`]: the controller (reference trajectory, computed torque), free of FMI.
 //! - [`sim`]: the integrated state and the fixed-step integrator to exact end times.
 //! - [`variables`]: the variable table types.
 //! - [`fmi2`]: the generic FMI 2.0 layer, joined to a model by [`fmi2::FmuModel`].
 //! - [`model_description`]: `modelDescription.xml` rendered from the variable table.
+pub mod control;
 pub mod fmi2;
 pub mod fmu;
 pub mod model_description;

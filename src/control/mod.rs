@@ -1,0 +1,30 @@
+//! The robot controller, free of FMI: a point-to-point reference trajectory in
+//! controller angles ([`trajectory`]) and computed-torque control that turns it into
+//! motor torques ([`computed_torque`]). The controller FMU wraps [`Controller`].
+//!
+//! Conventions as in [`crate::robot`]: references, measured angles and speeds are in
+//! controller angles (J3 relative to the horizontal, as the robot FMU outputs them); the
+//! control law works on the physical axes, where the motors act.
+pub mod computed_torque;
+pub mod trajectory;
+
+pub use computed_torque::{ComputedTorque, Gains};
+pub use trajectory::{experiment, Reference, Trajectory, EXPERIMENT_COUNT};
+
+use crate::robot::Vec6;
+
+/// A trajectory and the control law that follows it: motor torques from time and
+/// measurements.
+#[derive(Debug, Clone, PartialEq)]
+pub struct Controller {
+    pub trajectory: Trajectory,
+    pub law: ComputedTorque,
+}
+
+impl Controller {
+    /// Driving torque of each motor (N.m) at time `t` (s) for the measured angles (rad)
+    /// and speeds (rad/s), controller angles.
+    pub fn motor_torques(&self, t: f64, measured_angle: &Vec6, measured_speed: &Vec6) -> Vec6 {
+        self.law.motor_torques(measured_angle, measured_speed, &self.trajectory.sample(t))
+    }
+}

@@ -607,6 +607,11 @@ motors), TCP pose and energies out.";
         }
         params.hard_stops = next() != 0.0;
         let solver_step = next();
+        if !(MIN_SOLVER_STEP..=MAX_SOLVER_STEP).contains(&solver_step) {
+            return Err(ModelError(format!(
+                "robot state: solver.step = {solver_step} s is outside [{MIN_SOLVER_STEP}, {MAX_SOLVER_STEP}] s"
+            )));
+        }
         let mut six = || Vec6::from_fn(|_, _| next());
         let (start_angle, start_speed, drive_torque, friction_torque, theta, theta_dot) = (six(), six(), six(), six(), six(), six());
         let state = State {
@@ -620,6 +625,12 @@ motors), TCP pose and energies out.";
         };
         let time = next();
         let initialized = next() != 0.0;
+        if !state.is_finite() || !time.is_finite() {
+            return Err(ModelError("robot state: the joint state, an energy or the time is not finite".into()));
+        }
+        if initialized {
+            params.validate().map_err(|e| ModelError(format!("robot state: {e}")))?;
+        }
         let mut m = RobotFmu {
             table,
             system: RobotSystem::new(params.clone()),

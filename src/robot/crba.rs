@@ -4,7 +4,7 @@
 //! frame origin; column j of the matrix is the force that the composite body of j needs
 //! for a unit acceleration of joint j, carried down to every joint below j.
 //!
-//! Composite inertias are kept as the six numbers of a symmetric tensor ([`Sym3`]) and
+//! Composite inertias are kept as the six numbers of a symmetric tensor ([`Inertia`]) and
 //! turned about coordinate axes in closed form: this halves the cost of the algorithm
 //! against 3x3 matrix products (profiled with callgrind, `examples/profile_dynamics.rs`).
 
@@ -12,24 +12,11 @@ use super::joints::JOINT_AXES;
 use super::dynamics::{DynamicModel, JointRotations};
 use super::joints::{Axis, AxisRotation};
 use super::unroll::unroll;
-use super::{Mat3, Mat6, Vec3, N_JOINTS};
+use super::params::Inertia;
+use super::{Mat6, Vec3, N_JOINTS};
 
-/// A symmetric 3x3 tensor.
-#[derive(Debug, Clone, Copy, PartialEq)]
-pub struct Sym3 {
-    pub xx: f64,
-    pub yy: f64,
-    pub zz: f64,
-    pub xy: f64,
-    pub xz: f64,
-    pub yz: f64,
-}
-
-impl Sym3 {
-    pub fn from_matrix(m: &Mat3) -> Self {
-        Sym3 { xx: m[(0, 0)], yy: m[(1, 1)], zz: m[(2, 2)], xy: m[(0, 1)], xz: m[(0, 2)], yz: m[(1, 2)] }
-    }
-
+/// The algorithm's operations on a symmetric tensor (the six numbers of [`Inertia`]).
+impl Inertia {
     #[inline(always)]
     fn column(&self, k: usize) -> Vec3 {
         match k {
@@ -44,7 +31,7 @@ impl Sym3 {
     /// `ii' = c^2 ii - 2cs ij + s^2 jj`, `jj' = s^2 ii + 2cs ij + c^2 jj`,
     /// `ij' = cs (ii - jj) + (c^2 - s^2) ij`, `ik' = c ik - s jk`, `jk' = s ik + c jk`.
     #[inline(always)]
-    fn rotated(&self, r: &AxisRotation) -> Sym3 {
+    fn rotated(&self, r: &AxisRotation) -> Inertia {
         let (c, s) = (r.cos, r.sin);
         let turn = |ii: f64, jj: f64, ij: f64, ik: f64, jk: f64| {
             let (cc, ss, cs) = (c * c, s * s, c * s);
@@ -59,15 +46,15 @@ impl Sym3 {
         match r.axis {
             Axis::X => {
                 let (yy, zz, yz, xy, xz) = turn(self.yy, self.zz, self.yz, self.xy, self.xz);
-                Sym3 { xx: self.xx, yy, zz, xy, xz, yz }
+                Inertia { xx: self.xx, yy, zz, xy, xz, yz }
             }
             Axis::Y => {
                 let (zz, xx, xz, yz, xy) = turn(self.zz, self.xx, self.xz, self.yz, self.xy);
-                Sym3 { xx, yy: self.yy, zz, xy, xz, yz }
+                Inertia { xx, yy: self.yy, zz, xy, xz, yz }
             }
             Axis::Z => {
                 let (xx, yy, xy, xz, yz) = turn(self.xx, self.yy, self.xy, self.xz, self.yz);
-                Sym3 { xx, yy, zz: self.zz, xy, xz, yz }
+                Inertia { xx, yy, zz: self.zz, xy, xz, yz }
             }
         }
     }
@@ -78,7 +65,7 @@ impl Sym3 {
 struct Composite {
     mass: f64,
     first_moment: Vec3,
-    inertia: Sym3,
+    inertia: Inertia,
 }
 
 impl Composite {
@@ -107,7 +94,7 @@ impl Composite {
 pub fn mass_matrix(model: &DynamicModel, rot: &JointRotations) -> Mat6 {
     let mut composite: [Composite; N_JOINTS] = std::array::from_fn(|i| {
         let b = &model.bodies[i];
-        Composite { mass: b.mass, first_moment: b.first_moment, inertia: Sym3::from_matrix(&b.inertia) }
+        Composite { mass: b.mass, first_moment: b.first_moment, inertia: Inertia::from_matrix(&b.inertia) }
     });
     unroll!(i in [5, 4, 3, 2, 1] {
         let child = composite[i];

@@ -3,8 +3,11 @@
 //! `(M(q) + diag(N^2 Jm)) qdd = tau - (C(q, qd) qd + g(q))`, where the bias
 //! `C qd + g` is the inverse dynamics at zero acceleration and `M` comes from the
 //! composite rigid body algorithm. For six joints the dense 6x6 Cholesky is cheap
-//! and exact to rounding; the articulated-body algorithm would avoid forming `M`
-//! but saves nothing measurable at this size (see the benchmark `dynamics`).
+//! (about a tenth of the call) and exact to rounding. Per call, on the CI machine under
+//! load (criterion, `benches/dynamics.rs`): 0.67 us here against Pinocchio 4.1's
+//! `aba` at 3.5 us on the same URDF and load (`benches/pinocchio/`). An articulated-body
+//! version of our own has not been measured yet: it is the next candidate, since the
+//! RNEA bias pass and the CRBA are now most of the cost.
 
 use super::crba::mass_matrix;
 use super::dynamics::DynamicModel;

@@ -6,6 +6,10 @@
 //! - [`variables`]: the variable table types.
 //! - [`fmi2`]: the generic FMI 2.0 layer, joined to a model by [`fmi2::FmuModel`].
 //! - [`model_description`]: `modelDescription.xml` rendered from the variable table.
+//!
+//! This crate is an rlib without exported C symbols: each FMU's shared library is a
+//! thin cdylib package in `fmus/` that invokes [`export_fmi2!`] once for its model
+//! (`fmus/robot/`: `export_fmi2!(fanuc_am100ib::fmu::RobotFmu)`).
 pub mod control;
 pub mod fmi2;
 pub mod fmu;
@@ -13,6 +17,3 @@ pub mod model_description;
 pub mod robot;
 pub mod sim;
 pub mod variables;
-
-// The 34 FMI 2.0 functions of the shared library, for the robot model.
-export_fmi2!(crate::fmu::RobotFmu);

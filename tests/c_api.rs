@@ -1,7 +1,7 @@
 //! In-process tests of the generic FMI 2.0 co-simulation layer, with a small
 //! mass-spring model defined here. The tests call the generic functions of
-//! `fmi2::api` directly (the library exports the robot's symbols, so the
-//! test must not define `#[no_mangle] fmi2...` itself); one test exercises the
+//! `fmi2::api` directly (tests/robot_fmu_api.rs and tests/robot_reliability.rs
+//! define the robot's `#[no_mangle] fmi2...` symbols in their binaries); one test exercises the
 //! `export_fmi2!` forwarding through mangled functions in a module.
 //!
 //! Test logger: Rust cannot define a C-variadic function on stable. The layer

@@ -15,6 +15,10 @@ use fanuc_am100ib::variables::{Start, VarType, Variable};
 use fmi2Status::*;
 use robot_harness::{real_vrs, variables, vr_of, Fmu, R};
 
+// The 34 exported `fmi2*` symbols of the robot, defined in this test binary as the
+// FMU's cdylib (fmus/robot/) defines them: the library crate is an rlib without them.
+fanuc_am100ib::export_fmi2!(fanuc_am100ib::fmu::RobotFmu);
+
 const H: f64 = 0.01;
 
 fn torque(i: usize) -> u32 {
@@ -449,21 +453,20 @@ fn eight_instances_on_four_threads_match_a_sequential_run() {
 
 #[test]
 fn the_exported_symbols_run_the_robot() {
-    use fanuc_am100ib as lib;
     let expected = stepped("api", 1.0, 0).run(5, H);
     let f = Fmu::new("exported");
     let (vrs, vals) = inputs(1.0);
     let all = real_vrs();
     let mut got = Vec::new();
     unsafe {
-        assert_eq!(lib::fmi2SetupExperiment(f.c, fmi2False, 0.0, 0.0, fmi2False, 0.0), fmi2OK);
-        assert_eq!(lib::fmi2EnterInitializationMode(f.c), fmi2OK);
-        assert_eq!(lib::fmi2ExitInitializationMode(f.c), fmi2OK);
-        assert_eq!(lib::fmi2SetReal(f.c, vrs.as_ptr(), vrs.len(), vals.as_ptr()), fmi2OK);
+        assert_eq!(crate::fmi2SetupExperiment(f.c, fmi2False, 0.0, 0.0, fmi2False, 0.0), fmi2OK);
+        assert_eq!(crate::fmi2EnterInitializationMode(f.c), fmi2OK);
+        assert_eq!(crate::fmi2ExitInitializationMode(f.c), fmi2OK);
+        assert_eq!(crate::fmi2SetReal(f.c, vrs.as_ptr(), vrs.len(), vals.as_ptr()), fmi2OK);
         for _ in 0..5 {
-            assert_eq!(lib::fmi2DoStep(f.c, f.time(), H, fmi2True), fmi2OK);
+            assert_eq!(crate::fmi2DoStep(f.c, f.time(), H, fmi2True), fmi2OK);
             let mut out = vec![0.0; all.len()];
-            assert_eq!(lib::fmi2GetReal(f.c, all.as_ptr(), all.len(), out.as_mut_ptr()), fmi2OK);
+            assert_eq!(crate::fmi2GetReal(f.c, all.as_ptr(), all.len(), out.as_mut_ptr()), fmi2OK);
             got.push(out.iter().map(|x| x.to_bits()).collect::<Vec<_>>());
         }
     }

@@ -18,12 +18,15 @@ use std::ffi::c_char;
 use std::ptr::null_mut;
 
 use conformance::Subject;
-use fanuc_am100ib as lib;
 use fanuc_am100ib::fmi2::state_machine::State;
 use fanuc_am100ib::fmi2::types::fmi2Status::*;
 use fanuc_am100ib::fmi2::FmuModel;
 use fanuc_am100ib::fmu::RobotFmu;
 use fmi_host::Inst;
+
+// The 34 exported `fmi2*` symbols of the robot, defined in this test binary (the
+// library crate is an rlib without them; the FMU's cdylib is fmus/robot/).
+fanuc_am100ib::export_fmi2!(fanuc_am100ib::fmu::RobotFmu);
 
 impl Subject for RobotFmu {
     const REAL_INPUT: u32 = 102; // drive[2].torque
@@ -48,11 +51,11 @@ fn every_function_in_every_state_for_the_robot() {
 }
 
 /// Deserialize `bytes` through the exported symbol; the status and the last message.
-fn exported_deserialize(f: &Inst<RobotFmu>, bytes: &[u8]) -> (lib::fmi2::types::fmi2Status, String) {
+fn exported_deserialize(f: &Inst<RobotFmu>, bytes: &[u8]) -> (fanuc_am100ib::fmi2::types::fmi2Status, String) {
     let mut s = null_mut();
-    let st = unsafe { lib::fmi2DeSerializeFMUstate(f.c, bytes.as_ptr() as *const c_char, bytes.len(), &mut s) };
+    let st = unsafe { crate::fmi2DeSerializeFMUstate(f.c, bytes.as_ptr() as *const c_char, bytes.len(), &mut s) };
     if !s.is_null() {
-        unsafe { lib::fmi2FreeFMUstate(f.c, &mut s) };
+        unsafe { crate::fmi2FreeFMUstate(f.c, &mut s) };
     }
     (st, f.last())
 }
@@ -91,10 +94,10 @@ fn serialized_states_of_another_version_or_truncated_are_refused_through_the_exp
         // Still usable: the good state restores (allowed in Error) and continues
         // exactly like the instance it came from.
         let mut s = null_mut();
-        let st = unsafe { lib::fmi2DeSerializeFMUstate(b.c, good.as_ptr() as *const c_char, n, &mut s) };
+        let st = unsafe { crate::fmi2DeSerializeFMUstate(b.c, good.as_ptr() as *const c_char, n, &mut s) };
         assert_eq!(st, fmi2OK, "{}", b.last());
-        assert_eq!(unsafe { lib::fmi2SetFMUstate(b.c, s) }, fmi2OK);
-        assert_eq!(unsafe { lib::fmi2FreeFMUstate(b.c, &mut s) }, fmi2OK);
+        assert_eq!(unsafe { crate::fmi2SetFMUstate(b.c, s) }, fmi2OK);
+        assert_eq!(unsafe { crate::fmi2FreeFMUstate(b.c, &mut s) }, fmi2OK);
         assert_eq!(b.state(), State::StepComplete);
         let got: Vec<_> = (0..20).map(|_| (b.step(0.01), b.get_real(&[201, 202, 203]).1)).collect();
         assert_eq!(got.len(), expected.len());
@@ -118,9 +121,9 @@ fn a_huge_communication_step_is_discarded_at_once_not_a_hang() {
         assert_eq!(f.state(), State::StepFailed);
         assert_eq!(f.time(), t0);
         let mut last = f64::NAN;
-        assert_eq!(unsafe { lib::fmi2GetRealStatus(f.c, lib::fmi2::types::fmi2LastSuccessfulTime, &mut last) }, fmi2OK);
+        assert_eq!(unsafe { crate::fmi2GetRealStatus(f.c, fanuc_am100ib::fmi2::types::fmi2LastSuccessfulTime, &mut last) }, fmi2OK);
         assert_eq!(last, t0);
-        assert_eq!(unsafe { lib::fmi2SetFMUstate(f.c, saved) }, fmi2OK);
+        assert_eq!(unsafe { crate::fmi2SetFMUstate(f.c, saved) }, fmi2OK);
         assert_eq!(f.step(0.01), fmi2OK, "{}", f.last());
         f.free_state(&mut saved);
     }

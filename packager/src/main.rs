@@ -1,4 +1,4 @@
-//! `packager --lib <libfanuc_am100ib.so> --out <dir> [--repo <dir>] [--no-update-committed]`
+//! `packager --lib <libfanuc_am100ib_robot_fmu.so> --out <dir> [--repo <dir>] [--no-update-committed]`
 //!
 //! Builds `<out>/FanucAM100iB.fmu` (and the unpacked tree `<out>/FanucAM100iB/`):
 //! `modelDescription.xml` rendered from the variable table, the shared library as
@@ -28,7 +28,7 @@ struct Options {
 }
 
 const USAGE: &str =
-    "usage: packager --lib <path to libfanuc_am100ib.so> --out <dir> [--repo <dir>] [--no-update-committed]";
+    "usage: packager --lib <path to libfanuc_am100ib_robot_fmu.so> --out <dir> [--repo <dir>] [--no-update-committed]";
 
 fn parse_args(args: impl Iterator<Item = String>) -> Result<Options, String> {
     let mut lib = None;

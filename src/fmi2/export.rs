@@ -5,8 +5,10 @@
 /// co-simulation API (25 common + 9 co-simulation) for a model type
 /// implementing [`FmuModel`](crate::fmi2::FmuModel).
 ///
-/// Invoke it exactly once per shared library (the symbols are global), e.g.
-/// in `lib.rs`: `fanuc_am100ib::export_fmi2!(crate::fmu::RobotFmu);`
+/// Invoke it exactly once per shared library (the symbols are global), at the
+/// root of the FMU's cdylib crate, e.g. `fmus/robot/src/lib.rs`:
+/// `fanuc_am100ib::export_fmi2!(fanuc_am100ib::fmu::RobotFmu);` (a test binary
+/// or example that calls the `fmi2*` symbols may invoke it in its own root too).
 #[macro_export]
 macro_rules! export_fmi2 {
     ($model:ty) => {

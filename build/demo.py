@@ -1,54 +1,36 @@
-"""The default experiment of the FMU with FMPy: build/demo runs it.
+"""build/demo's Python side: experiment 1 of the paper, or all eleven (--all) through Dask.
 
-usage: python build/demo.py <fmu> <results.csv>
+usage: python build/demo.py ROBOT_FMU [CONTROLLER_FMU] -- [--all] [experiments.py options]
 
-Input: zero torque on every motor (drive[i].torque = 0 and drive[i].friction = 0
-for the whole run). Holding the arm against gravity needs motor torques that depend
-on the pose and on the estimated masses, so none are guessed here: with zero input
-the brakes are, in effect, released and the arm falls from its initial pose under
-gravity alone, slowed only by the drives' friction and rotor inertia (and by the
-hard stops, should a joint pass its limit). The run writes every output to the CSV
-and prints where the joints and the TCP ended up.
+Experiment 1 -> results/experiment01.csv, results/experiment01.png and a printed summary
+(examples/python/experiment.py); --all -> results/experiments/ (examples/python/experiments.py:
+a Dask LocalCluster of 2 workers, or --scheduler ADDRESS). With no controller FMU the
+user-written Python controller drives the robot.
 """
-import math
 import pathlib
 import sys
 
-import numpy as np
-from fmpy import read_model_description, simulate_fmu
-from fmpy.util import write_csv
+sys.path.insert(0, str(pathlib.Path(__file__).resolve().parents[1] / "examples" / "python"))
+import experiment  # noqa: E402
+import experiments  # noqa: E402
 
 
-def main(fmu, csv):
-    md = read_model_description(fmu)
-    experiment = md.defaultExperiment
-    inputs = [v.name for v in md.modelVariables if v.causality == "input"]
-    outputs = [v.name for v in md.modelVariables if v.causality == "output"]
-
-    columns = [("time", np.float64)] + [(name, np.float64) for name in inputs]
-    signals = np.zeros(2, dtype=columns)
-    signals["time"] = [experiment.startTime, experiment.stopTime]
-
-    result = simulate_fmu(fmu, input=signals, output=outputs)
-
-    csv = pathlib.Path(csv)
-    csv.parent.mkdir(parents=True, exist_ok=True)
-    write_csv(str(csv), result)
-
-    last = result[-1]
-    print(f"{md.modelName}: {len(result)} rows from t = {result['time'][0]:g} s "
-          f"to t = {last['time']:g} s, zero motor torque; results in {csv}")
-    joints = [f"joint[{i}].angle" for i in range(1, 7) if f"joint[{i}].angle" in outputs]
-    if joints:
-        print("final joint angles (deg, controller convention): "
-              + ", ".join(f"J{i + 1} {math.degrees(last[n]):.3f}" for i, n in enumerate(joints)))
-    tcp = [n for n in ("tcp.x", "tcp.y", "tcp.z") if n in outputs]
-    if tcp:
-        print("final TCP in WORLD (mm): "
-              + ", ".join(f"{n[-1]} {1000 * last[n]:.3f}" for n in tcp))
+def main(argv):
+    if "--" not in argv:
+        sys.exit(__doc__.split("\n\n")[1])
+    cut = argv.index("--")
+    fmus, options = argv[:cut], argv[cut + 1:]
+    if not 1 <= len(fmus) <= 2:
+        sys.exit(__doc__.split("\n\n")[1])
+    if len(fmus) == 1:
+        print("build/demo: no controller FMU from build/fmu: the user-written Python controller drives the robot",
+              file=sys.stderr)
+    if "--all" in options:
+        options.remove("--all")
+        experiments.main(fmus + ["--out", "results/experiments"] + options)
+    else:
+        experiment.main(fmus + ["--experiment", "1", "--out", "results"] + options)
 
 
 if __name__ == "__main__":
-    if len(sys.argv) != 3:
-        sys.exit(__doc__.split("\n\n")[1])
-    main(sys.argv[1], sys.argv[2])
+    main(sys.argv[1:])

@@ -1,0 +1,125 @@
+"""Writes the robot-and-controller system as an SSP 1.0 file (target/ssp/RobotWithController.ssp).
+
+usage: python ssp/generate.py ROBOT_FMU CONTROLLER_FMU [--experiment N] [--out PATH]
+
+The .ssp is a zip of:
+- SystemStructure.ssd: the system `RobotWithController` with two components,
+  `robot` (resources/FanucAM100iB.fmu) and `controller` (resources/FanucAM100iBController.fmu);
+  connections controller.drive[i].torque -> robot.drive[i].torque and
+  robot.joint[i].angle / robot.joint[i].speed -> controller.joint[i].angle / speed;
+  the robot's recorded outputs as further connectors (simulate_ssp records connectors only);
+  inline parameter bindings: the controller's trajectory.experiment, override and dwells, and
+  the robot's initial pose (its joint[i].angle start values) = the experiment's start pose;
+  a DefaultExperiment (0 to the trajectory's duration) whose annotation gives the
+  communication step (1 ms; SSP 1.0 has no element for it).
+- resources/: both FMUs, copied.
+
+Run it with ssp/run.py (fmpy.ssp.simulate_ssp; its docstring says what FMPy 0.3.32 does
+with each part).
+"""
+import argparse
+import pathlib
+import shutil
+import sys
+import zipfile
+from xml.sax.saxutils import quoteattr
+
+HERE = pathlib.Path(__file__).resolve().parent
+sys.path.insert(0, str(HERE.parent / "examples" / "python"))
+from closed_loop import (ANGLES, DWELL_AFTER, DWELL_BEFORE, ROBOT_OUTPUTS, SPEEDS, STEP,  # noqa: E402
+                         TORQUES, FmuController, experiment_poses)
+
+NAME = "RobotWithController"
+MASTER_NS = "urn:fanuc-am100ib:ssp:master"
+ANNOTATION_TYPE = "org.fanuc-am100ib.master"
+
+
+def controller_parameters(no, override=1.0, dwell_before=DWELL_BEFORE, dwell_after=DWELL_AFTER):
+    return {"trajectory.experiment": int(no), "trajectory.override": override,
+            "trajectory.dwellBefore": dwell_before, "trajectory.dwellAfter": dwell_after}
+
+
+def _connectors(inputs, outputs):
+    lines = ["      <ssd:Connectors>"]
+    lines += [f'        <ssd:Connector name={quoteattr(n)} kind="input"><ssc:Real/></ssd:Connector>' for n in inputs]
+    lines += [f'        <ssd:Connector name={quoteattr(n)} kind="output"><ssc:Real/></ssd:Connector>' for n in outputs]
+    return lines + ["      </ssd:Connectors>"]
+
+
+def _bindings(set_name, values):
+    lines = ["      <ssd:ParameterBindings>", "        <ssd:ParameterBinding>", "          <ssd:ParameterValues>",
+             f'            <ssv:ParameterSet version="1.0" name={quoteattr(set_name)}>', "              <ssv:Parameters>"]
+    for n, v in values.items():
+        kind, text = ("Integer", str(v)) if isinstance(v, int) else ("Real", repr(float(v)))
+        lines.append(f'                <ssv:Parameter name={quoteattr(n)}><ssv:{kind} value="{text}"/></ssv:Parameter>')
+    return lines + ["              </ssv:Parameters>", "            </ssv:ParameterSet>", "          </ssd:ParameterValues>",
+                    "        </ssd:ParameterBinding>", "      </ssd:ParameterBindings>"]
+
+
+def ssd(no, stop_time, step=STEP, override=1.0, dwell_before=DWELL_BEFORE, dwell_after=DWELL_AFTER):
+    """The text of SystemStructure.ssd for experiment `no`."""
+    start, _ = experiment_poses(no)
+    controller_outputs = TORQUES + [f"reference[{i}].angle" for i in range(1, 7)]
+    lines = ['<?xml version="1.0" encoding="UTF-8"?>',
+             '<ssd:SystemStructureDescription xmlns:ssc="http://ssp-standard.org/SSP1/SystemStructureCommon"',
+             '    xmlns:ssd="http://ssp-standard.org/SSP1/SystemStructureDescription"',
+             '    xmlns:ssv="http://ssp-standard.org/SSP1/SystemStructureParameterValues"',
+             f'    version="1.0" name="{NAME}" generationTool="ssp/generate.py">',
+             f'  <ssd:System name="{NAME}" description="Fanuc AM100iB robot FMU driven by its computed-torque controller FMU, experiment {no} of the paper">',
+             "  <ssd:Elements>",
+             '    <ssd:Component name="controller" type="application/x-fmu-sharedlibrary" source="resources/FanucAM100iBController.fmu">']
+    lines += _connectors(ANGLES + SPEEDS, controller_outputs)
+    lines += _bindings(f"experiment{no}", controller_parameters(no, override, dwell_before, dwell_after))
+    lines += ["    </ssd:Component>",
+              '    <ssd:Component name="robot" type="application/x-fmu-sharedlibrary" source="resources/FanucAM100iB.fmu">']
+    lines += _connectors(TORQUES, ROBOT_OUTPUTS)
+    lines += _bindings(f"experiment{no}.startPose", dict(zip(ANGLES, map(float, start))))
+    lines += ["    </ssd:Component>", "  </ssd:Elements>", "  <ssd:Connections>"]
+    for n in TORQUES:
+        lines.append(f'    <ssd:Connection startElement="controller" startConnector="{n}" endElement="robot" endConnector="{n}"/>')
+    for n in ANGLES + SPEEDS:
+        lines.append(f'    <ssd:Connection startElement="robot" startConnector="{n}" endElement="controller" endConnector="{n}"/>')
+    lines += ["  </ssd:Connections>", "  </ssd:System>",
+              f'  <ssd:DefaultExperiment startTime="0.0" stopTime="{stop_time!r}">',
+              "    <ssd:Annotations>",
+              f'      <ssc:Annotation type="{ANNOTATION_TYPE}">',
+              f'        <m:Master xmlns:m="{MASTER_NS}" communicationStepSize="{step!r}"/>',
+              "      </ssc:Annotation>", "    </ssd:Annotations>", "  </ssd:DefaultExperiment>",
+              "</ssd:SystemStructureDescription>", ""]
+    return "\n".join(lines)
+
+
+def trajectory_duration(controller_fmu, parameters):
+    """trajectory.duration of the controller FMU for these parameters (a calculated parameter)."""
+    c = FmuController(str(controller_fmu), parameters)
+    c.close()
+    return c.duration
+
+
+def generate(robot_fmu, controller_fmu, out, no=1, step=STEP, override=1.0,
+             dwell_before=DWELL_BEFORE, dwell_after=DWELL_AFTER):
+    """Writes the .ssp; returns its path."""
+    out = pathlib.Path(out)
+    out.parent.mkdir(parents=True, exist_ok=True)
+    stop = trajectory_duration(controller_fmu, controller_parameters(no, override, dwell_before, dwell_after))
+    tmp = out.with_suffix(".ssp.tmp")
+    with zipfile.ZipFile(tmp, "w", zipfile.ZIP_DEFLATED) as z:
+        z.writestr("SystemStructure.ssd", ssd(no, stop, step, override, dwell_before, dwell_after))
+        z.write(robot_fmu, "resources/FanucAM100iB.fmu")
+        z.write(controller_fmu, "resources/FanucAM100iBController.fmu")
+    shutil.move(tmp, out)
+    return out
+
+
+def main(argv=None):
+    p = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
+    p.add_argument("robot_fmu")
+    p.add_argument("controller_fmu")
+    p.add_argument("--experiment", type=int, default=1)
+    p.add_argument("--out", default=str(HERE.parent / "target" / "ssp" / f"{NAME}.ssp"))
+    a = p.parse_args(argv)
+    print(generate(a.robot_fmu, a.controller_fmu, a.out, a.experiment))
+
+
+if __name__ == "__main__":
+    main()

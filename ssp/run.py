@@ -1,0 +1,81 @@
+"""Runs target/ssp/RobotWithController.ssp with FMPy's fmpy.ssp.simulate_ssp.
+
+usage: python ssp/run.py [SSP] [--csv PATH]
+
+FMPy 0.3.32's simulate_ssp(ssp, start_time, stop_time, step_size, parameter_set, input)
+reads the SSD's ParameterBindings but does not apply them: it applies only the
+`parameter_set` argument (names "component.variable"). This script therefore gathers the
+inline bindings of each component into one such set, takes the stop time from the SSD's
+DefaultExperiment and the communication step from its annotation, and calls simulate_ssp.
+
+simulate_ssp's rows are stamped with the time at the START of each step but hold the values
+at its END; `run` returns them stamped with the end time (time + step), like
+closed_loop.simulate(ordering="ssp").
+"""
+import argparse
+import pathlib
+import sys
+import zipfile
+
+import numpy as np
+from lxml import etree
+from fmpy.ssp.simulation import simulate_ssp
+from fmpy.ssp.ssd import ParameterSet, read_ssd
+
+HERE = pathlib.Path(__file__).resolve().parent
+sys.path.insert(0, str(HERE.parent / "examples" / "python"))
+from closed_loop import AXES, to_result, ROBOT_OUTPUTS, TORQUES, REFERENCES  # noqa: E402
+from generate import MASTER_NS, NAME  # noqa: E402
+
+DEFAULT_SSP = HERE.parent / "target" / "ssp" / f"{NAME}.ssp"
+
+
+def parameter_set(ssd):
+    """The components' inline parameter bindings as one ParameterSet for simulate_ssp."""
+    merged = ParameterSet(name="bindings")
+    for component in ssd.system.elements:
+        for binding in component.parameterBindings:
+            for values in binding.parameterValues:
+                for p in values.parameters:
+                    p.name = f"{component.name}.{p.name}"
+                    merged.parameters.append(p)
+    return merged
+
+
+def experiment_settings(path):
+    """(stop time, communication step) from the SSD's DefaultExperiment."""
+    with zipfile.ZipFile(path) as z:
+        root = etree.fromstring(z.read("SystemStructure.ssd"))
+    ns = {"ssd": "http://ssp-standard.org/SSP1/SystemStructureDescription", "m": MASTER_NS}
+    experiment = root.find("ssd:DefaultExperiment", ns)
+    master = experiment.find(".//m:Master", ns)
+    return float(experiment.get("stopTime")), float(master.get("communicationStepSize"))
+
+
+def run(path=DEFAULT_SSP):
+    """simulate_ssp of the system; returns the result as closed_loop.simulate does."""
+    path = str(path)
+    ssd = read_ssd(path)
+    stop, step = experiment_settings(path)
+    raw = simulate_ssp(path, start_time=0.0, stop_time=stop, step_size=step, parameter_set=parameter_set(ssd))
+    columns = ([f"robot.{n}" for n in ROBOT_OUTPUTS] + [f"controller.{n}" for n in TORQUES + REFERENCES])
+    rows = np.column_stack([raw["time"] + step] + [raw[c] for c in columns])
+    return to_result(rows)
+
+
+def main(argv=None):
+    p = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
+    p.add_argument("ssp", nargs="?", default=str(DEFAULT_SSP))
+    p.add_argument("--csv")
+    a = p.parse_args(argv)
+    result = run(a.ssp)
+    last = result[-1]
+    print(f"{a.ssp}: {len(result)} steps to t = {last['time']:.6f} s; final joint angles (deg): "
+          + ", ".join(f"J{i} {np.degrees(last[f'joint[{i}].angle']):.6f}" for i in AXES))
+    if a.csv:
+        np.savetxt(a.csv, result.view((np.float64, len(result.dtype.names))), delimiter=",",
+                   header=",".join(result.dtype.names), comments="", fmt="%.17g")
+
+
+if __name__ == "__main__":
+    main()

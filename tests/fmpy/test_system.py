@@ -1,0 +1,124 @@
+"""The robot in closed loop: the SSP system (ssp/, fmpy.ssp.simulate_ssp), the plain FMPy
+loop (examples/python/closed_loop.py) with the controller FMU and with the user-written
+Python controller, and the Dask runner of the experiments (examples/python/experiments.py).
+
+The controller FMU is target/fmu/FanucAM100iBController.fmu (FANUC_CONTROLLER_FMU overrides
+it); the tests that need it are skipped while it is not built.
+
+Tolerances:
+- stop pose: 0.05 deg on every joint (the issue); the runs reach it to ~1e-10 deg.
+- tracking error: 0.01 deg, as tests/experiments.rs argues (ZOH lag ~1e-3 deg, measured
+  8.7e-4 deg for experiment 1; a sign or convention slip shows as degrees).
+- energy: drives.energy - friction.energy + stops.work = change of KE + PE, and electrical
+  energy = drive work + copper loss, within 1 % (the issue); both close to ~1e-11.
+- SSP vs Python loop: bit-identical. closed_loop.simulate(ordering="ssp") makes the calls of
+  simulate_ssp (Jacobi: connectors start at 0.0, each FMU steps on the previous step's
+  connector values, time accumulated by += step) with the same values, on the same
+  deterministic FMUs (tests/fmpy/test_run_to_run.py), so every recorded value must have the
+  same bits; anything else is an ordering or bookkeeping difference, not round-off.
+- Python controller vs controller FMU (same law, Pinocchio's RNEA vs the FMU's own): the
+  torques agree to ~1e-12 relative, so the trajectories to 1e-9 rad.
+"""
+import csv
+import math
+import os
+import pathlib
+import sys
+
+import numpy as np
+import pytest
+
+REPO = pathlib.Path(__file__).resolve().parents[2]
+sys.path.insert(0, str(REPO / "examples" / "python"))
+sys.path.insert(0, str(REPO / "ssp"))
+
+import closed_loop  # noqa: E402
+from closed_loop import AXES, run_experiment  # noqa: E402
+from experiment import summary  # noqa: E402
+
+pytest.importorskip("pinocchio")
+
+STOP_POSE_DEG = 0.05
+TRACKING_DEG = 0.01
+ENERGY_REL = 0.01
+
+
+@pytest.fixture(scope="session")
+def controller_fmu():
+    path = pathlib.Path(os.environ.get("FANUC_CONTROLLER_FMU") or REPO / "target" / "fmu" / "FanucAM100iBController.fmu")
+    if not path.is_file():
+        pytest.skip(f"{path} not built (build/fmu builds it)")
+    return str(path)
+
+
+def check_experiment(result, stop, no=1):
+    s = summary(result, stop, no, "test")
+    final = [abs(math.degrees(result[-1][f"joint[{i}].angle"] - stop[i - 1])) for i in AXES]
+    assert max(final) < STOP_POSE_DEG, f"final error per joint (deg): {final}"
+    assert s["max_tracking_error_deg"] < TRACKING_DEG, s
+    assert s["energy_balance_rel"] < ENERGY_REL, s
+    assert s["electrical_balance_rel"] < ENERGY_REL, s
+    assert abs(result[-1]["stops.work"]) == 0.0, "a hard stop was touched"
+    return s
+
+
+@pytest.fixture(scope="module")
+def python_run(fmu_path):
+    return run_experiment(fmu_path, 1)
+
+
+def test_user_written_python_controller_reaches_the_stop_pose(python_run):
+    result, stop = python_run
+    s = check_experiment(result, stop)
+    assert s["friction_loss_J"] > 0 and s["copper_loss_J"] > 0
+
+
+@pytest.fixture(scope="module")
+def fmu_run(fmu_path, controller_fmu):
+    return run_experiment(fmu_path, 1, controller_fmu)
+
+
+def test_controller_fmu_reaches_the_stop_pose(fmu_run):
+    check_experiment(*fmu_run)
+
+
+def test_python_controller_and_controller_fmu_agree(python_run, fmu_run):
+    a, b = python_run[0], fmu_run[0]
+    assert len(a) == len(b)
+    np.testing.assert_array_equal(a["time"], b["time"])
+    for i in AXES:
+        np.testing.assert_allclose(a[f"joint[{i}].angle"], b[f"joint[{i}].angle"], rtol=0, atol=1e-9)
+        np.testing.assert_allclose(a[f"reference[{i}].angle"], b[f"reference[{i}].angle"], rtol=0, atol=1e-12)
+
+
+@pytest.fixture(scope="module")
+def ssp_file(fmu_path, controller_fmu, tmp_path_factory):
+    import generate
+    return generate.generate(fmu_path, controller_fmu, tmp_path_factory.mktemp("ssp") / "RobotWithController.ssp", no=1)
+
+
+def test_ssp_and_python_loop_give_the_same_trajectory(fmu_path, controller_fmu, ssp_file):
+    import run as ssp_run
+    ssp = ssp_run.run(ssp_file)
+    loop, stop = run_experiment(fmu_path, 1, controller_fmu, ordering="ssp")
+    assert ssp.dtype.names == loop.dtype.names and len(ssp) == len(loop)
+    for name in ssp.dtype.names:
+        np.testing.assert_array_equal(ssp[name], loop[name], err_msg=name)
+    # simulate_ssp's Jacobi master still takes the robot to the stop pose.
+    final = [abs(math.degrees(ssp[-1][f"joint[{i}].angle"] - stop[i - 1])) for i in AXES]
+    assert max(final) < STOP_POSE_DEG, final
+
+
+def test_dask_runner_writes_the_summary(fmu_path, tmp_path):
+    import experiments
+    out = tmp_path / "experiments"
+    summaries = experiments.run_all(fmu_path, None, out, [9, 5], workers=2, processes=False, progress_bar=False)
+    assert [s["experiment"] for s in summaries] == [9, 5]
+    with open(out / "summary.csv", newline="") as f:
+        rows = list(csv.DictReader(f))
+    assert [int(r["experiment"]) for r in rows] == [9, 5]
+    assert all(float(r["final_error_deg"]) < STOP_POSE_DEG for r in rows)
+    assert "| 9 |" in (out / "summary.md").read_text()
+    for no in (5, 9):
+        assert (out / f"experiment{no:02d}.png").stat().st_size > 10_000
+        assert (out / f"experiment{no:02d}.csv").read_text().startswith("time,joint[1].angle")

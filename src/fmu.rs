@@ -23,11 +23,12 @@ use crate::robot::energy::{kinetic_energy, potential_energy};
 use crate::robot::joints::{controller_to_physical, physical_to_controller};
 use crate::robot::kinematics::{tcp_pose, tcp_velocity, wpr_from_rotation};
 use crate::robot::motor::electrics;
-use crate::robot::params::{parameter_table, ParamSpec, Quantity, RobotParams};
+use crate::robot::params::{parameter_table, ParamSpec, RobotParams};
 use crate::robot::system::RobotSystem;
 use crate::robot::{Vec3, Vec6, N_JOINTS};
 use crate::sim::{advance, State};
-use crate::variables::{BaseUnit, Causality, DisplayUnit, Initial, Start, Unit, VarType, Variability, Variable};
+use crate::units::{self as u, unit_of};
+use crate::variables::{axis_of, real, Causality, Initial, Start, Unit, VarType, Variability, Variable};
 
 /// Default internal integration step (s); see the accuracy tests in `tests/integration.rs`.
 pub const DEFAULT_SOLVER_STEP: f64 = 1.0e-3;
@@ -77,52 +78,6 @@ const ENERGY_NAMES: [(&str, &str); N_ENERGIES] = [
     ("drives.copperLoss", "energy lost in the six motors' windings since the start (R i^2 integrated)"),
 ];
 const N_ENERGIES: usize = 7;
-
-// ---- units ----
-const fn base(kg: i32, m: i32, s: i32, rad: i32) -> BaseUnit {
-    BaseUnit { kg, m, s, a: 0, rad }
-}
-const DEG: Option<DisplayUnit> = Some(DisplayUnit { name: "deg", factor: 180.0 / std::f64::consts::PI, offset: 0.0 });
-const U_TIME: Unit = Unit { name: "s", base: base(0, 0, 1, 0), display: None };
-const U_LENGTH: Unit = Unit { name: "m", base: base(0, 1, 0, 0), display: Some(DisplayUnit { name: "mm", factor: 1000.0, offset: 0.0 }) };
-const U_VELOCITY: Unit = Unit { name: "m/s", base: base(0, 1, -1, 0), display: Some(DisplayUnit { name: "mm/s", factor: 1000.0, offset: 0.0 }) };
-const U_ANGLE: Unit = Unit { name: "rad", base: base(0, 0, 0, 1), display: DEG };
-const U_ANGULAR_VELOCITY: Unit = Unit { name: "rad/s", base: base(0, 0, -1, 1), display: Some(DisplayUnit { name: "deg/s", factor: 180.0 / std::f64::consts::PI, offset: 0.0 }) };
-const U_ANGULAR_ACCELERATION: Unit = Unit { name: "rad/s2", base: base(0, 0, -2, 1), display: Some(DisplayUnit { name: "deg/s2", factor: 180.0 / std::f64::consts::PI, offset: 0.0 }) };
-const U_TORQUE: Unit = Unit { name: "N.m", base: base(1, 2, -2, 0), display: None };
-const U_POWER: Unit = Unit { name: "W", base: base(1, 2, -3, 0), display: None };
-const U_ENERGY: Unit = Unit { name: "J", base: base(1, 2, -2, 0), display: None };
-const U_MASS: Unit = Unit { name: "kg", base: base(1, 0, 0, 0), display: None };
-const U_INERTIA: Unit = Unit { name: "kg.m2", base: base(1, 2, 0, 0), display: None };
-const U_DAMPING: Unit = Unit { name: "N.m.s/rad", base: base(1, 2, -1, -1), display: None };
-const U_STIFFNESS: Unit = Unit { name: "N.m/rad", base: base(1, 2, -2, -1), display: None };
-const U_ACCELERATION: Unit = Unit { name: "m/s2", base: base(0, 1, -2, 0), display: None };
-const fn electric(kg: i32, m: i32, s: i32, a: i32, rad: i32) -> BaseUnit {
-    BaseUnit { kg, m, s, a, rad }
-}
-const U_CURRENT: Unit = Unit { name: "A", base: electric(0, 0, 0, 1, 0), display: None };
-const U_VOLTAGE: Unit = Unit { name: "V", base: electric(1, 2, -3, -1, 0), display: None };
-const U_RESISTANCE: Unit = Unit { name: "ohm", base: electric(1, 2, -3, -2, 0), display: None };
-const U_TORQUE_CONSTANT: Unit = Unit { name: "N.m/A", base: electric(1, 2, -2, -1, 0), display: None };
-const U_BACK_EMF_CONSTANT: Unit = Unit { name: "V.s/rad", base: electric(1, 2, -2, -1, -1), display: None };
-
-fn unit_of(q: Quantity) -> Option<Unit> {
-    Some(match q {
-        Quantity::Length => U_LENGTH,
-        Quantity::Angle => U_ANGLE,
-        Quantity::AngularVelocity => U_ANGULAR_VELOCITY,
-        Quantity::Mass => U_MASS,
-        Quantity::Inertia => U_INERTIA,
-        Quantity::Torque => U_TORQUE,
-        Quantity::RotationalDamping => U_DAMPING,
-        Quantity::RotationalStiffness => U_STIFFNESS,
-        Quantity::Acceleration => U_ACCELERATION,
-        Quantity::TorqueConstant => U_TORQUE_CONSTANT,
-        Quantity::BackEmfConstant => U_BACK_EMF_CONSTANT,
-        Quantity::Resistance => U_RESISTANCE,
-        Quantity::Ratio => return None,
-    })
-}
 
 /// Every output, computed together once per change so that `fmi2GetReal` only reads.
 #[derive(Debug, Clone, Copy, PartialEq)]
@@ -233,10 +188,6 @@ enum Var<'a> {
     SolverStep,
 }
 
-fn axis_of(vr: u32, base: u32) -> Option<usize> {
-    (vr > base && vr <= base + N_JOINTS as u32).then(|| (vr - base - 1) as usize)
-}
-
 impl RobotFmu {
     fn refresh_outputs(&mut self) {
         if !self.initialized {
@@ -310,23 +261,6 @@ impl RobotFmu {
     }
 }
 
-fn real(name: String, vr: u32, causality: Causality, variability: Variability, initial: Option<Initial>, unit: Option<Unit>, description: String, start: Option<f64>) -> Variable {
-    Variable {
-        name,
-        value_reference: vr,
-        var_type: VarType::Real,
-        causality,
-        variability,
-        initial,
-        unit,
-        description,
-        start: start.map(Start::Real),
-        input_dependencies: Vec::new(),
-        min: None,
-        max: None,
-    }
-}
-
 impl FmuModel for RobotFmu {
     const MODEL_IDENTIFIER: &'static str = "FanucAM100iB";
     const MODEL_NAME: &'static str = "Fanuc AM100iB";
@@ -340,28 +274,28 @@ motors), TCP pose and energies out.";
         use Causality::*;
         use Variability::*;
         let defaults = RobotParams::default();
-        let mut v = vec![real("time".into(), VR_TIME, Independent, Continuous, None, Some(U_TIME), "simulation time".into(), None)];
+        let mut v = vec![real("time".into(), VR_TIME, Independent, Continuous, None, Some(u::TIME), "simulation time".into(), None)];
         let inputs: Vec<u32> = (1..=N_JOINTS as u32).flat_map(|i| [VR_DRIVE_TORQUE + i, VR_DRIVE_FRICTION + i]).collect();
         for i in 1..=N_JOINTS as u32 {
-            v.push(real(format!("drive[{i}].torque"), VR_DRIVE_TORQUE + i, Input, Continuous, None, Some(U_TORQUE), format!("driving torque on motor shaft {i}"), Some(0.0)));
+            v.push(real(format!("drive[{i}].torque"), VR_DRIVE_TORQUE + i, Input, Continuous, None, Some(u::TORQUE), format!("driving torque on motor shaft {i}"), Some(0.0)));
         }
         for i in 1..=N_JOINTS as u32 {
-            v.push(real(format!("drive[{i}].friction"), VR_DRIVE_FRICTION + i, Input, Continuous, None, Some(U_TORQUE), format!("friction torque on motor shaft {i}, added algebraically to the driving torque (give it the sign that opposes the motion)"), Some(0.0)));
+            v.push(real(format!("drive[{i}].friction"), VR_DRIVE_FRICTION + i, Input, Continuous, None, Some(u::TORQUE), format!("friction torque on motor shaft {i}, added algebraically to the driving torque (give it the sign that opposes the motion)"), Some(0.0)));
         }
         let j3 = |i: u32| if i == 3 { " (controller convention: forearm relative to the horizontal; physical J3 axis = J2 + J3)" } else { "" };
         type Block = (u32, &'static str, Unit, &'static str, bool);
         let blocks: [Block; 11] = [
-            (VR_JOINT_ANGLE, "joint[{i}].angle", U_ANGLE, "angle of J{i}{c}; its start value is the initial angle", false),
-            (VR_JOINT_SPEED, "joint[{i}].speed", U_ANGULAR_VELOCITY, "speed of J{i}{c}; its start value is the initial speed", false),
-            (VR_JOINT_ACCELERATION, "joint[{i}].acceleration", U_ANGULAR_ACCELERATION, "acceleration of J{i}{c}", true),
-            (VR_JOINT_TORQUE, "joint[{i}].torque", U_TORQUE, "loading torque of member {i}: torque the drive transmits to the arm through physical axis {i}", true),
-            (VR_MOTOR_TORQUE, "motor[{i}].torque", U_TORQUE, "loading torque of motor shaft {i}: joint[{i}].torque / drive[{i}].ratio", true),
-            (VR_MOTOR_ANGLE, "motor[{i}].angle", U_ANGLE, "angle of motor shaft {i}: drive[{i}].ratio times physical joint angle {i}", false),
-            (VR_MOTOR_SPEED, "motor[{i}].speed", U_ANGULAR_VELOCITY, "speed of motor shaft {i}", false),
-            (VR_MOTOR_POWER, "motor[{i}].power", U_POWER, "mechanical power of motor {i}: drive[{i}].torque times motor[{i}].speed", true),
-            (VR_MOTOR_CURRENT, "motor[{i}].current", U_CURRENT, "current of motor {i} (equivalent DC motor): drive[{i}].torque / motor[{i}].torqueConstant", true),
-            (VR_MOTOR_VOLTAGE, "motor[{i}].voltage", U_VOLTAGE, "terminal voltage of motor {i} (equivalent DC motor, no inductance): motor[{i}].resistance * motor[{i}].current + motor[{i}].backEmfConstant * motor[{i}].speed", true),
-            (VR_MOTOR_ELECTRICAL_POWER, "motor[{i}].electricalPower", U_POWER, "electrical power drawn by motor {i}: motor[{i}].voltage * motor[{i}].current (copper loss plus mechanical power when Ke = Kt)", true),
+            (VR_JOINT_ANGLE, "joint[{i}].angle", u::ANGLE, "angle of J{i}{c}; its start value is the initial angle", false),
+            (VR_JOINT_SPEED, "joint[{i}].speed", u::ANGULAR_VELOCITY, "speed of J{i}{c}; its start value is the initial speed", false),
+            (VR_JOINT_ACCELERATION, "joint[{i}].acceleration", u::ANGULAR_ACCELERATION, "acceleration of J{i}{c}", true),
+            (VR_JOINT_TORQUE, "joint[{i}].torque", u::TORQUE, "loading torque of member {i}: torque the drive transmits to the arm through physical axis {i}", true),
+            (VR_MOTOR_TORQUE, "motor[{i}].torque", u::TORQUE, "loading torque of motor shaft {i}: joint[{i}].torque / drive[{i}].ratio", true),
+            (VR_MOTOR_ANGLE, "motor[{i}].angle", u::ANGLE, "angle of motor shaft {i}: drive[{i}].ratio times physical joint angle {i}", false),
+            (VR_MOTOR_SPEED, "motor[{i}].speed", u::ANGULAR_VELOCITY, "speed of motor shaft {i}", false),
+            (VR_MOTOR_POWER, "motor[{i}].power", u::POWER, "mechanical power of motor {i}: drive[{i}].torque times motor[{i}].speed", true),
+            (VR_MOTOR_CURRENT, "motor[{i}].current", u::CURRENT, "current of motor {i} (equivalent DC motor): drive[{i}].torque / motor[{i}].torqueConstant", true),
+            (VR_MOTOR_VOLTAGE, "motor[{i}].voltage", u::VOLTAGE, "terminal voltage of motor {i} (equivalent DC motor, no inductance): motor[{i}].resistance * motor[{i}].current + motor[{i}].backEmfConstant * motor[{i}].speed", true),
+            (VR_MOTOR_ELECTRICAL_POWER, "motor[{i}].electricalPower", u::POWER, "electrical power drawn by motor {i}: motor[{i}].voltage * motor[{i}].current (copper loss plus mechanical power when Ke = Kt)", true),
         ];
         for (base, name, unit, desc, feedthrough) in blocks {
             for i in 1..=N_JOINTS as u32 {
@@ -385,11 +319,11 @@ motors), TCP pose and energies out.";
             }
         }
         for (k, (name, desc)) in TCP_NAMES.iter().enumerate() {
-            let unit = [U_LENGTH, U_ANGLE, U_VELOCITY][k / 3];
+            let unit = [u::LENGTH, u::ANGLE, u::VELOCITY][k / 3];
             v.push(real(name.to_string(), VR_TCP + k as u32, Output, Continuous, Some(Initial::Calculated), Some(unit), desc.to_string(), None));
         }
         for (k, (name, desc)) in ENERGY_NAMES.iter().enumerate() {
-            v.push(real(name.to_string(), VR_ENERGY + k as u32, Output, Continuous, Some(Initial::Calculated), Some(U_ENERGY), desc.to_string(), None));
+            v.push(real(name.to_string(), VR_ENERGY + k as u32, Output, Continuous, Some(Initial::Calculated), Some(u::ENERGY), desc.to_string(), None));
         }
         for (k, spec) in parameter_table().iter().enumerate() {
             let mut var = real(
@@ -405,7 +339,7 @@ motors), TCP pose and energies out.";
             var.min = spec.min;
             v.push(var);
         }
-        let mut step = real("solver.step".into(), VR_SOLVER_STEP, Parameter, Fixed, None, Some(U_TIME), "internal RK4 step; each communication step ends exactly on its end time with a shorter last substep".into(), Some(DEFAULT_SOLVER_STEP));
+        let mut step = real("solver.step".into(), VR_SOLVER_STEP, Parameter, Fixed, None, Some(u::TIME), "internal RK4 step; each communication step ends exactly on its end time with a shorter last substep".into(), Some(DEFAULT_SOLVER_STEP));
         step.min = Some(MIN_SOLVER_STEP);
         step.max = Some(MAX_SOLVER_STEP);
         v.push(step);

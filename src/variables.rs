@@ -120,3 +120,39 @@ impl Variable {
             || (self.causality == Causality::Parameter && self.variability == Variability::Tunable)
     }
 }
+
+/// A Real variable without bounds or input dependencies (the common case of the
+/// models' tables; set `min`, `max`, `input_dependencies` on the result).
+#[allow(clippy::too_many_arguments)]
+pub fn real(
+    name: String,
+    vr: u32,
+    causality: Causality,
+    variability: Variability,
+    initial: Option<Initial>,
+    unit: Option<Unit>,
+    description: String,
+    start: Option<f64>,
+) -> Variable {
+    Variable {
+        name,
+        value_reference: vr,
+        var_type: VarType::Real,
+        causality,
+        variability,
+        initial,
+        unit,
+        description,
+        start: start.map(Start::Real),
+        input_dependencies: Vec::new(),
+        min: None,
+        max: None,
+    }
+}
+
+/// Axis index `0..6` of value reference `vr` in the block `base + 1 ..= base + 6`
+/// (the tables number axis `i = 1..6` as `base + i`).
+pub fn axis_of(vr: u32, base: u32) -> Option<usize> {
+    const AXES: u32 = 6;
+    (vr > base && vr <= base + AXES).then(|| (vr - base - 1) as usize)
+}

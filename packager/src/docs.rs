@@ -7,6 +7,41 @@ use fanuc_am100ib::fmi2::FmuModel;
 use fanuc_am100ib::model_description::{sorted_variables, variability_str, xml_double};
 use fanuc_am100ib::variables::{Causality, Start, Variable};
 
+/// What the documentation of one FMU says beyond its variable table: the rest of
+/// the page is generic over the model.
+#[derive(Debug, Clone, Copy)]
+pub struct DocText {
+    /// HTML sentence(s) after the model identifier and binary: the resources.
+    pub resources: &'static str,
+    /// The "Conventions" section (HTML, with its heading).
+    pub conventions: &'static str,
+    /// The comment of the FMPy example, on what its zero inputs do (`#` lines).
+    pub example_comment: &'static str,
+}
+
+/// The robot FMU's text.
+pub const ROBOT: DocText = DocText {
+    resources: "The robot's URDF (geometry and the default inertial parameters) is in \
+                <code>resources/{id}.urdf</code>.",
+    conventions: CONVENTIONS,
+    example_comment: "# Input table: a time column plus one column per input. Here every input is held\n\
+                      # at zero (no motor torque) from the start to the stop time of the default\n\
+                      # experiment, so the arm moves under gravity alone.",
+};
+
+/// The controller FMU's text.
+pub const CONTROLLER: DocText = DocText {
+    resources: "It has no resources: its internal robot model (inverse dynamics, gear ratios, \
+                rotor inertias, friction, joint limits and maximum speeds) is the robot FMU's with \
+                its default parameters (<code>RobotParams::default()</code>); the robot's \
+                parameters cannot be changed in the controller yet.",
+    conventions: CONTROLLER_CONVENTIONS,
+    example_comment: "# Input table: a time column plus one column per input. Here the measured angles\n\
+                      # and speeds are held at zero: the torques the controller commands to a robot\n\
+                      # that stays in the zero pose. In a closed loop, set joint[i].angle/speed from\n\
+                      # the robot FMU's outputs before every step and give drive[i].torque to the robot.",
+};
+
 /// Escapes text for HTML element content and attribute values.
 pub fn esc(s: &str) -> String {
     let mut out = String::with_capacity(s.len());
@@ -104,7 +139,7 @@ fn variable_table(title: &str, intro: &str, vars: &[&Variable]) -> Option<String
 }
 
 /// The pasteable FMPy example, with the FMU's real input names.
-pub fn fmpy_example<M: FmuModel>() -> String {
+pub fn fmpy_example<M: FmuModel>(text: &DocText) -> String {
     let variables = sorted_variables::<M>();
     let inputs: Vec<&str> = variables
         .iter()
@@ -123,21 +158,20 @@ from fmpy import simulate_fmu
 
 fmu = "{id}.fmu"
 inputs = {inputs:?}
-# Input table: a time column plus one column per input. Here every input is held
-# at zero (no motor torque) from the start to the stop time of the default
-# experiment, so the arm moves under gravity alone.
+{comment}
 signals = np.zeros(2, dtype=[("time", np.float64)] + [(name, np.float64) for name in inputs])
 signals["time"] = [0.0, {stop}]
 result = simulate_fmu(fmu, input=signals, output={outputs:?})
 print(result[-1])  # SI units
 "#,
         id = M::MODEL_IDENTIFIER,
+        comment = text.example_comment,
         stop = xml_double(M::default_experiment().1),
     )
 }
 
 /// The whole `index.html`.
-pub fn index_html<M: FmuModel>() -> String {
+pub fn index_html<M: FmuModel>(text: &DocText) -> String {
     let variables = sorted_variables::<M>();
     let pick = |cs: &[Causality]| -> Vec<&Variable> {
         variables
@@ -159,16 +193,16 @@ pub fn index_html<M: FmuModel>() -> String {
     ));
     h.push_str(&format!(
         "<p>FMI 2.0 co-simulation FMU, model identifier <code>{id}</code>, \
-         binary <code>binaries/linux64/{id}.so</code>. The robot's URDF (geometry and the default \
-         inertial parameters) is in <code>resources/{id}.urdf</code>. Default experiment: \
+         binary <code>binaries/linux64/{id}.so</code>. {resources} Default experiment: \
          start {start} s, stop {stop} s, communication step {step} s; the FMU accepts any \
          communication step size.</p>\n",
         id = esc(M::MODEL_IDENTIFIER),
+        resources = text.resources.replace("{id}", &esc(M::MODEL_IDENTIFIER)),
         start = xml_double(start),
         stop = xml_double(stop),
         step = xml_double(step)
     ));
-    h.push_str(CONVENTIONS);
+    h.push_str(text.conventions);
     let sections = [
         (
             "Inputs",
@@ -205,7 +239,7 @@ pub fn index_html<M: FmuModel>() -> String {
     }
     h.push_str(&units_table(&variables));
     h.push_str("<h2 id=\"fmpy\">Using the FMU from FMPy</h2>\n<p>With <code>pip install fmpy numpy</code>:</p>\n<pre><code>");
-    h.push_str(&esc(&fmpy_example::<M>()));
+    h.push_str(&esc(&fmpy_example::<M>(text)));
     h.push_str("</code></pre>\n</body>\n</html>\n");
     h
 }
@@ -279,6 +313,29 @@ through its gear ratio. An external friction torque input is added algebraically
 driving torque on the same motor shaft (see the inputs' descriptions for the sign).</li>
 <li><b>Units</b>: every value is exchanged in SI units (rad, m, s, N.m, W, J); angles are
 displayed in degrees and lengths in millimetres.</li>
+</ul>
+"#;
+
+const CONTROLLER_CONVENTIONS: &str = r#"<h2 id="conventions">Conventions</h2>
+<ul>
+<li><b>Joint angles</b> (inputs, references, tracking errors, trajectory start and stop) are
+in the controller's convention, as the robot FMU outputs them and as in the paper's tables: J3
+is the forearm angle relative to the horizontal. The control law works on the physical axes
+(<code>theta3 = J2 + J3</code>), where the motors act.</li>
+<li><b>Loop</b>: the controller is static (no state besides time). Its outputs are recomputed
+from the inputs whenever they are set (at the current time) and at the end of every step. A
+master sets <code>joint[i].angle</code> and <code>joint[i].speed</code> from the robot's
+outputs at <code>t</code>, reads <code>drive[i].torque</code> (which depends directly on them)
+and gives it to the robot's <code>drive[i].torque</code> for the step from <code>t</code>.
+The trajectory's time starts at the experiment's start time.</li>
+<li><b>Trajectory</b>: every moving joint follows the same quintic time scaling (zero speed
+and acceleration at both ends), so all start and stop together; the duration is the shortest
+that keeps every joint within <code>trajectory.override</code> times its maximum speed.</li>
+<li><b>Control</b>: computed torque, the inverse dynamics of the robot model at the reference
+(through the gears and rotor inertias, friction feedforward) plus PD feedback with both poles
+of every axis at <code>2 pi control.bandwidth</code> (critically damped).</li>
+<li><b>Units</b>: every value is exchanged in SI units (rad, rad/s, s, N.m, Hz); angles are
+displayed in degrees.</li>
 </ul>
 "#;
 

@@ -1,10 +1,16 @@
-//! `packager --lib <libfanuc_am100ib_robot_fmu.so> --out <dir> [--repo <dir>] [--no-update-committed]`
+//! `packager [--model robot|controller] --lib <lib….so> --out <dir> [--repo <dir>] [--no-update-committed]`
 //!
-//! Builds `<out>/FanucAM100iB.fmu` (and the unpacked tree `<out>/FanucAM100iB/`):
-//! `modelDescription.xml` rendered from the variable table, the shared library as
-//! `binaries/linux64/<modelIdentifier>.so`, the URDF in `resources/` and the HTML
-//! documentation in `documentation/`. Also refreshes the committed copy
-//! `<repo>/modelDescription/modelDescription.xml` unless `--no-update-committed`.
+//! Builds `<out>/<modelIdentifier>.fmu` (and the unpacked tree `<out>/<modelIdentifier>/`)
+//! for one model:
+//! - `robot` (default): `FanucAM100iB.fmu` from `target/release/libfanuc_am100ib_robot_fmu.so`,
+//!   committed copy `modelDescription/modelDescription.xml`, the URDF in `resources/`;
+//! - `controller`: `FanucAM100iBController.fmu` from
+//!   `target/release/libfanuc_am100ib_controller_fmu.so`, committed copy
+//!   `modelDescription/FanucAM100iBController.xml`, no resources.
+//!
+//! Each: `modelDescription.xml` rendered from the variable table, the shared library as
+//! `binaries/linux64/<modelIdentifier>.so` and the HTML documentation in
+//! `documentation/`. Also refreshes the committed copy unless `--no-update-committed`.
 
 mod archive;
 mod docs;
@@ -16,11 +22,29 @@ use std::process::ExitCode;
 use fanuc_am100ib::fmi2::FmuModel;
 use fanuc_am100ib::model_description;
 
-/// The committed copy of the modelDescription, relative to the repository root.
+/// The committed copies of the modelDescriptions, relative to the repository root.
 pub const COMMITTED_COPY: &str = "modelDescription/modelDescription.xml";
+pub const CONTROLLER_COMMITTED_COPY: &str = "modelDescription/FanucAM100iBController.xml";
+
+/// What is packaged besides the model's own table: where its committed
+/// modelDescription lives, its resources and the text of its documentation.
+#[derive(Debug, Clone)]
+pub struct Target {
+    pub committed: &'static str,
+    /// `resources/<modelIdentifier>.urdf`, when the FMU has one.
+    pub urdf: Option<String>,
+    pub docs: docs::DocText,
+}
+
+#[derive(Debug, Clone, Copy, PartialEq)]
+enum ModelKind {
+    Robot,
+    Controller,
+}
 
 #[derive(Debug)]
 struct Options {
+    model: ModelKind,
     lib: PathBuf,
     out: PathBuf,
     repo: PathBuf,
@@ -28,9 +52,10 @@ struct Options {
 }
 
 const USAGE: &str =
-    "usage: packager --lib <path to libfanuc_am100ib_robot_fmu.so> --out <dir> [--repo <dir>] [--no-update-committed]";
+    "usage: packager [--model robot|controller] --lib <path to libfanuc_am100ib_robot_fmu.so or libfanuc_am100ib_controller_fmu.so> --out <dir> [--repo <dir>] [--no-update-committed]";
 
 fn parse_args(args: impl Iterator<Item = String>) -> Result<Options, String> {
+    let mut model = ModelKind::Robot;
     let mut lib = None;
     let mut out = None;
     let mut repo = PathBuf::from(concat!(env!("CARGO_MANIFEST_DIR"), "/.."));
@@ -39,6 +64,13 @@ fn parse_args(args: impl Iterator<Item = String>) -> Result<Options, String> {
     while let Some(arg) = args.next() {
         let mut value = |name: &str| args.next().ok_or(format!("{name} needs a value"));
         match arg.as_str() {
+            "--model" => {
+                model = match value("--model")?.as_str() {
+                    "robot" => ModelKind::Robot,
+                    "controller" => ModelKind::Controller,
+                    other => return Err(format!("unknown model {other} (robot or controller)\n{USAGE}")),
+                }
+            }
             "--lib" => lib = Some(PathBuf::from(value("--lib")?)),
             "--out" => out = Some(PathBuf::from(value("--out")?)),
             "--repo" => repo = PathBuf::from(value("--repo")?),
@@ -48,6 +80,7 @@ fn parse_args(args: impl Iterator<Item = String>) -> Result<Options, String> {
         }
     }
     Ok(Options {
+        model,
         lib: lib.ok_or(format!("--lib is required\n{USAGE}"))?,
         out: out.ok_or(format!("--out is required\n{USAGE}"))?,
         repo,
@@ -66,13 +99,13 @@ pub struct Packaged {
     pub committed_stale: bool,
 }
 
-/// Packages model `M` with the shared library `lib` and the given URDF text.
+/// Packages model `M` with the shared library `lib`, as `target` says.
 pub fn package<M: FmuModel>(
     lib: &Path,
     out: &Path,
     repo: Option<&Path>,
     update_committed: bool,
-    urdf: &str,
+    target: &Target,
 ) -> Result<Packaged, String> {
     let problems = model_description::problems::<M>();
     if !problems.is_empty() {
@@ -93,13 +126,15 @@ pub fn package<M: FmuModel>(
         fs::remove_dir_all(&unpacked)
             .map_err(|e| format!("cannot clear {}: {e}", unpacked.display()))?;
     }
-    let html = docs::index_html::<M>();
-    let files: [(String, &[u8]); 4] = [
+    let html = docs::index_html::<M>(&target.docs);
+    let mut files: Vec<(String, &[u8])> = vec![
         ("modelDescription.xml".to_string(), xml.as_bytes()),
         (format!("binaries/linux64/{id}.so"), &so),
-        (format!("resources/{id}.urdf"), urdf.as_bytes()),
         ("documentation/index.html".to_string(), html.as_bytes()),
     ];
+    if let Some(urdf) = &target.urdf {
+        files.push((format!("resources/{id}.urdf"), urdf.as_bytes()));
+    }
     for (name, bytes) in &files {
         write_file(&unpacked.join(name), bytes)?;
     }
@@ -109,7 +144,7 @@ pub fn package<M: FmuModel>(
 
     let (mut committed_updated, mut committed_stale) = (None, false);
     if let Some(repo) = repo {
-        let committed = repo.join(COMMITTED_COPY);
+        let committed = repo.join(target.committed);
         let current = fs::read_to_string(&committed).ok();
         let same = current.as_deref() == Some(xml.as_str());
         if update_committed {
@@ -135,10 +170,16 @@ fn write_file(path: &Path, bytes: &[u8]) -> Result<(), String> {
     fs::write(path, bytes).map_err(|e| format!("cannot write {}: {e}", path.display()))
 }
 
-type Model = fanuc_am100ib::fmu::RobotFmu;
+fn robot_target() -> Target {
+    Target {
+        committed: COMMITTED_COPY,
+        urdf: Some(fanuc_am100ib::robot::urdf::to_urdf(&fanuc_am100ib::robot::params::RobotParams::default())),
+        docs: docs::ROBOT,
+    }
+}
 
-fn model_urdf() -> String {
-    fanuc_am100ib::robot::urdf::to_urdf(&fanuc_am100ib::robot::params::RobotParams::default())
+fn controller_target() -> Target {
+    Target { committed: CONTROLLER_COMMITTED_COPY, urdf: None, docs: docs::CONTROLLER }
 }
 
 fn main() -> ExitCode {
@@ -149,21 +190,27 @@ fn main() -> ExitCode {
             return ExitCode::from(2);
         }
     };
-    let urdf = model_urdf();
-    match package::<Model>(
-        &opts.lib,
-        &opts.out,
-        Some(&opts.repo),
-        opts.update_committed,
-        &urdf,
-    ) {
+    let (target, result) = match opts.model {
+        ModelKind::Robot => {
+            let t = robot_target();
+            let r = package::<fanuc_am100ib::fmu::RobotFmu>(&opts.lib, &opts.out, Some(&opts.repo), opts.update_committed, &t);
+            (t, r)
+        }
+        ModelKind::Controller => {
+            let t = controller_target();
+            let r = package::<fanuc_am100ib::controller_fmu::ControllerFmu>(&opts.lib, &opts.out, Some(&opts.repo), opts.update_committed, &t);
+            (t, r)
+        }
+    };
+    let committed = target.committed;
+    match result {
         Ok(p) => {
             match p.committed_updated {
                 Some(true) => eprintln!(
-                    "packager: updated {COMMITTED_COPY}: the FMU's interface changed, commit it"
+                    "packager: updated {committed}: the FMU's interface changed, commit it"
                 ),
                 _ if p.committed_stale => eprintln!(
-                    "packager: warning: {COMMITTED_COPY} differs from this build's modelDescription.xml \
+                    "packager: warning: {committed} differs from this build's modelDescription.xml \
                      (not updated: --no-update-committed); run build/fmu and commit it"
                 ),
                 _ => {}
@@ -198,16 +245,17 @@ mod tests {
         let out = dir.join("out");
         let repo = dir.join("repo");
 
-        let p = package::<Dummy>(&lib, &out, Some(&repo), false, "<robot/>").unwrap();
+        let t = Target { urdf: Some("<robot/>".into()), ..robot_target() };
+        let p = package::<Dummy>(&lib, &out, Some(&repo), false, &t).unwrap();
         assert!(p.committed_stale, "no committed copy yet");
         assert!(
             !repo.join(COMMITTED_COPY).exists(),
             "--no-update-committed writes nothing"
         );
 
-        let p = package::<Dummy>(&lib, &out, Some(&repo), true, "<robot/>").unwrap();
+        let p = package::<Dummy>(&lib, &out, Some(&repo), true, &t).unwrap();
         assert_eq!(p.committed_updated, Some(true));
-        let p = package::<Dummy>(&lib, &out, Some(&repo), true, "<robot/>").unwrap();
+        let p = package::<Dummy>(&lib, &out, Some(&repo), true, &t).unwrap();
         assert_eq!(
             p.committed_updated,
             Some(false),
@@ -241,7 +289,7 @@ mod tests {
         let dir = scratch("not-elf");
         let lib = dir.join("lib.so");
         fs::write(&lib, b"text").unwrap();
-        let err = package::<Dummy>(&lib, &dir, None, false, "").unwrap_err();
+        let err = package::<Dummy>(&lib, &dir, None, false, &controller_target()).unwrap_err();
         assert!(err.contains("not an ELF"), "{err}");
         fs::remove_dir_all(&dir).unwrap();
     }
@@ -259,11 +307,34 @@ mod tests {
             .contains("--lib is required"));
         assert!(args(&["--lib"]).unwrap_err().contains("needs a value"));
         assert!(args(&["--bogus"]).unwrap_err().contains("unknown argument"));
+        assert_eq!(args(&["--lib", "a.so", "--out", "o"]).unwrap().model, ModelKind::Robot);
+        assert_eq!(args(&["--model", "controller", "--lib", "a.so", "--out", "o"]).unwrap().model, ModelKind::Controller);
+        assert!(args(&["--model", "plc"]).unwrap_err().contains("unknown model plc"));
+    }
+
+    #[test]
+    fn controller_documentation_lists_every_variable_and_no_urdf() {
+        use fanuc_am100ib::controller_fmu::ControllerFmu;
+        let html = docs::index_html::<ControllerFmu>(&docs::CONTROLLER);
+        for v in ControllerFmu::variables() {
+            assert!(html.contains(&format!("<code>{}</code>", docs::esc(&v.name))), "{}", v.name);
+        }
+        assert!(html.contains("RobotParams::default()") && !html.contains(".urdf"));
+        let dir = scratch("controller");
+        let lib = dir.join("lib.so");
+        fs::write(&lib, b"\x7fELF fake").unwrap();
+        let p = package::<ControllerFmu>(&lib, &dir, Some(&dir), true, &controller_target()).unwrap();
+        assert_eq!(p.fmu, dir.join("FanucAM100iBController.fmu"));
+        let zip = zip::ZipArchive::new(fs::File::open(&p.fmu).unwrap()).unwrap();
+        let names: Vec<&str> = zip.file_names().collect();
+        assert_eq!(names, ["binaries/linux64/FanucAM100iBController.so", "documentation/index.html", "modelDescription.xml"]);
+        assert!(dir.join(CONTROLLER_COMMITTED_COPY).is_file());
+        fs::remove_dir_all(&dir).unwrap();
     }
 
     #[test]
     fn documentation_lists_every_variable() {
-        let html = docs::index_html::<Dummy>();
+        let html = docs::index_html::<Dummy>(&docs::ROBOT);
         for v in Dummy::variables() {
             assert!(
                 html.contains(&format!("<code>{}</code>", docs::esc(&v.name))),
@@ -272,6 +343,6 @@ mod tests {
             );
         }
         assert!(html.contains("theta3 = J2 + J3"));
-        assert!(docs::fmpy_example::<Dummy>().contains("\"drive[1].torque\""));
+        assert!(docs::fmpy_example::<Dummy>(&docs::ROBOT).contains("\"drive[1].torque\""));
     }
 }

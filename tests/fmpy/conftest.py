@@ -1,7 +1,8 @@
 """Shared fixtures for the FMPy tests of the built FMU.
 
-The FMU is built by build/fmu (build/test runs it first) at
-target/fmu/FanucAM100iB.fmu; FANUC_FMU overrides the path.
+The FMUs are built by build/fmu (build/test runs it first) at
+target/fmu/FanucAM100iB.fmu (the robot; FANUC_FMU overrides the path) and
+target/fmu/FanucAM100iBController.fmu (the controller; FANUC_CONTROLLER_FMU overrides it).
 
 Fixtures for any test module here:
 - repo_root:          the repository root (pathlib.Path)
@@ -13,6 +14,8 @@ Fixtures for any test module here:
 - make_slave:         make_slave(instance_name="...") -> FMU2Slave, instantiated;
                       every slave made is terminated (if initialized) and freed at teardown
 - fmu_binary:         path of binaries/linux64/<modelIdentifier>.so in the extracted FMU
+- controller_fmu_path, controller_model_description, controller_unzipped,
+  controller_binary:  the same for the controller FMU
 """
 import os
 import pathlib
@@ -23,6 +26,7 @@ from fmpy.fmi2 import FMU2Slave
 
 REPO_ROOT = pathlib.Path(__file__).resolve().parents[2]
 DEFAULT_FMU = REPO_ROOT / "target" / "fmu" / "FanucAM100iB.fmu"
+DEFAULT_CONTROLLER_FMU = REPO_ROOT / "target" / "fmu" / "FanucAM100iBController.fmu"
 
 
 @pytest.fixture(scope="session")
@@ -30,12 +34,40 @@ def repo_root():
     return REPO_ROOT
 
 
-@pytest.fixture(scope="session")
-def fmu_path():
-    path = pathlib.Path(os.environ.get("FANUC_FMU") or DEFAULT_FMU)
+def _built(variable, default):
+    path = pathlib.Path(os.environ.get(variable) or default)
     if not path.is_file():
         pytest.fail(f"{path} does not exist: run build/fmu (or build/test) first")
     return str(path)
+
+
+def _binary(unzipped, md):
+    return os.path.join(unzipped, "binaries", "linux64", md.coSimulation.modelIdentifier + ".so")
+
+
+@pytest.fixture(scope="session")
+def fmu_path():
+    return _built("FANUC_FMU", DEFAULT_FMU)
+
+
+@pytest.fixture(scope="session")
+def controller_fmu_path():
+    return _built("FANUC_CONTROLLER_FMU", DEFAULT_CONTROLLER_FMU)
+
+
+@pytest.fixture(scope="session")
+def controller_model_description(controller_fmu_path):
+    return read_model_description(controller_fmu_path)
+
+
+@pytest.fixture(scope="session")
+def controller_unzipped(controller_fmu_path, tmp_path_factory):
+    return extract(controller_fmu_path, unzipdir=str(tmp_path_factory.mktemp("controller")))
+
+
+@pytest.fixture(scope="session")
+def controller_binary(controller_unzipped, controller_model_description):
+    return _binary(controller_unzipped, controller_model_description)
 
 
 @pytest.fixture(scope="session")
@@ -60,8 +92,7 @@ def unzipped(fmu_path, tmp_path_factory):
 
 @pytest.fixture(scope="session")
 def fmu_binary(unzipped, model_description):
-    identifier = model_description.coSimulation.modelIdentifier
-    return os.path.join(unzipped, "binaries", "linux64", identifier + ".so")
+    return _binary(unzipped, model_description)
 
 
 class _Slaves:

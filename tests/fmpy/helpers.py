@@ -10,12 +10,15 @@ the fixtures are in conftest.py).
 - run(slave, vr, names, t0, t_end, dt): step from t0 to t_end (the last step ends exactly on
   t_end) recording the named variables after each step
 - close(slave): terminate (if possible) and free
+- FMI2_FUNCTIONS, exported_functions(path): the 34 FMI 2.0 co-simulation functions, and the
+  functions a shared library exports (for the robot and the controller FMU)
 """
 import csv
 import math
 from ctypes import c_void_p
 
 import numpy as np
+from elftools.elf.elffile import ELFFile
 from fmpy.fmi2 import (
     FMU2Slave,
     fmi2CallbackAllocateMemoryTYPE,
@@ -149,3 +152,35 @@ def frictionless():
 def angles(degrees):
     """{joint[i].angle: rad} for six controller angles in degrees."""
     return {joint(i, "angle"): math.radians(d) for i, d in zip(AXES, degrees)}
+
+
+# FMI 2.0: the 25 common functions and the 9 of co-simulation.
+FMI2_FUNCTIONS = {
+    "fmi2GetTypesPlatform", "fmi2GetVersion", "fmi2SetDebugLogging",
+    "fmi2Instantiate", "fmi2FreeInstance",
+    "fmi2SetupExperiment", "fmi2EnterInitializationMode", "fmi2ExitInitializationMode",
+    "fmi2Terminate", "fmi2Reset",
+    "fmi2GetReal", "fmi2GetInteger", "fmi2GetBoolean", "fmi2GetString",
+    "fmi2SetReal", "fmi2SetInteger", "fmi2SetBoolean", "fmi2SetString",
+    "fmi2GetFMUstate", "fmi2SetFMUstate", "fmi2FreeFMUstate",
+    "fmi2SerializedFMUstateSize", "fmi2SerializeFMUstate", "fmi2DeSerializeFMUstate",
+    "fmi2GetDirectionalDerivative",
+    "fmi2SetRealInputDerivatives", "fmi2GetRealOutputDerivatives",
+    "fmi2DoStep", "fmi2CancelStep",
+    "fmi2GetStatus", "fmi2GetRealStatus", "fmi2GetIntegerStatus",
+    "fmi2GetBooleanStatus", "fmi2GetStringStatus",
+}
+
+
+def exported_functions(path):
+    """Names of the functions the shared library defines in its dynamic symbol table."""
+    with open(path, "rb") as f:
+        dynsym = ELFFile(f).get_section_by_name(".dynsym")
+        assert dynsym is not None, f"{path} has no dynamic symbol table"
+        return {
+            s.name
+            for s in dynsym.iter_symbols()
+            if s["st_shndx"] != "SHN_UNDEF"
+            and s["st_info"]["type"] == "STT_FUNC"
+            and s["st_info"]["bind"] in ("STB_GLOBAL", "STB_WEAK")
+        }

@@ -2,41 +2,10 @@
 import zipfile
 
 import numpy as np
-from elftools.elf.elffile import ELFFile
 from fmpy import simulate_fmu
 from fmpy.validation import validate_fmu
 
-# FMI 2.0: the 25 common functions and the 9 of co-simulation.
-FMI2_FUNCTIONS = {
-    "fmi2GetTypesPlatform", "fmi2GetVersion", "fmi2SetDebugLogging",
-    "fmi2Instantiate", "fmi2FreeInstance",
-    "fmi2SetupExperiment", "fmi2EnterInitializationMode", "fmi2ExitInitializationMode",
-    "fmi2Terminate", "fmi2Reset",
-    "fmi2GetReal", "fmi2GetInteger", "fmi2GetBoolean", "fmi2GetString",
-    "fmi2SetReal", "fmi2SetInteger", "fmi2SetBoolean", "fmi2SetString",
-    "fmi2GetFMUstate", "fmi2SetFMUstate", "fmi2FreeFMUstate",
-    "fmi2SerializedFMUstateSize", "fmi2SerializeFMUstate", "fmi2DeSerializeFMUstate",
-    "fmi2GetDirectionalDerivative",
-    "fmi2SetRealInputDerivatives", "fmi2GetRealOutputDerivatives",
-    "fmi2DoStep", "fmi2CancelStep",
-    "fmi2GetStatus", "fmi2GetRealStatus", "fmi2GetIntegerStatus",
-    "fmi2GetBooleanStatus", "fmi2GetStringStatus",
-}
-
-
-def exported_functions(path):
-    """Names of the functions the shared library defines in its dynamic symbol table."""
-    with open(path, "rb") as f:
-        dynsym = ELFFile(f).get_section_by_name(".dynsym")
-        assert dynsym is not None, f"{path} has no dynamic symbol table"
-        return {
-            s.name
-            for s in dynsym.iter_symbols()
-            if s["st_shndx"] != "SHN_UNDEF"
-            and s["st_info"]["type"] == "STT_FUNC"
-            and s["st_info"]["bind"] in ("STB_GLOBAL", "STB_WEAK")
-        }
-
+from helpers import FMI2_FUNCTIONS, exported_functions
 
 def test_fmi2_function_list_has_34_entries():
     assert len(FMI2_FUNCTIONS) == 34

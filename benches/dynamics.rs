@@ -2,9 +2,10 @@
 //! Run: `cargo bench --bench dynamics` (figures in the issue notes and the README).
 
 use criterion::{black_box, criterion_group, criterion_main, Criterion};
+use fanuc_am100ib::robot::aba::aba;
 use fanuc_am100ib::robot::crba::mass_matrix;
 use fanuc_am100ib::robot::drive::MotorInputs;
-use fanuc_am100ib::robot::forward_dynamics::{forward_dynamics, inverse_dynamics};
+use fanuc_am100ib::robot::forward_dynamics::{forward_dynamics, forward_dynamics_crba, inverse_dynamics};
 use fanuc_am100ib::robot::rnea::rnea;
 use fanuc_am100ib::robot::system::RobotSystem;
 use fanuc_am100ib::robot::{RobotParams, Vec6};
@@ -18,6 +19,8 @@ fn bench(c: &mut Criterion) {
     let qdd = Vec6::new(1.0, 2.0, -1.0, 3.0, 0.5, -2.0);
     let tau = Vec6::new(100.0, -200.0, 50.0, 5.0, 3.0, 1.0);
     c.bench_function("forward_dynamics", |b| b.iter(|| forward_dynamics(model, black_box(&q), black_box(&qd), black_box(&tau))));
+    c.bench_function("forward_dynamics_crba", |b| b.iter(|| forward_dynamics_crba(model, black_box(&q), black_box(&qd), black_box(&tau))));
+    c.bench_function("aba", |b| b.iter(|| aba(model, black_box(&q), black_box(&qd), black_box(&tau))));
     c.bench_function("inverse_dynamics", |b| b.iter(|| inverse_dynamics(model, black_box(&q), black_box(&qd), black_box(&qdd))));
     c.bench_function("rnea_with_rotations", |b| {
         b.iter(|| {

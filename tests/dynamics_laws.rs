@@ -1,10 +1,11 @@
 //! The laws of mechanics that the rigid-body algorithms must obey, each on states
 //! where a wrong sign, a missing term or a wrong frame would show.
 
+use fanuc_am100ib::robot::aba::aba;
 use fanuc_am100ib::robot::crba::mass_matrix;
 use fanuc_am100ib::robot::drive::MotorInputs;
 use fanuc_am100ib::robot::energy::{kinetic_energy, potential_energy};
-use fanuc_am100ib::robot::forward_dynamics::{forward_dynamics, inverse_dynamics};
+use fanuc_am100ib::robot::forward_dynamics::{forward_dynamics, forward_dynamics_crba, inverse_dynamics};
 use fanuc_am100ib::robot::joints::controller_to_physical;
 use fanuc_am100ib::robot::params::RobotParams;
 use fanuc_am100ib::robot::rnea::rnea;
@@ -43,6 +44,38 @@ fn inverse_dynamics_undoes_forward_dynamics() {
         let back = inverse_dynamics(&model, &q, &qd, &qdd);
         assert!((back - tau).norm() <= 1e-9 * tau.norm(), "{back} vs {tau}");
     }
+}
+
+#[test]
+fn articulated_body_algorithm_equals_crba_and_cholesky() {
+    for (p, seed) in [(RobotParams::default(), 11), (loaded_params(), 12)] {
+        let model = DynamicModel::new(&p);
+        let mut rng = Lcg(seed);
+        for _ in 0..500 {
+            let (q, qd, tau) = (rng.vec6(3.5), rng.vec6(4.0), rng.vec6(800.0));
+            let fast = aba(&model, &q, &qd, &tau).unwrap();
+            let reference = forward_dynamics_crba(&model, &q, &qd, &tau).unwrap();
+            assert!((fast - reference).norm() <= 1e-12 * reference.norm(), "{fast} vs {reference}");
+            assert_eq!(forward_dynamics(&model, &q, &qd, &tau), Some(reference));
+        }
+    }
+    // Without rotor inertia (a worse-conditioned matrix) and with a joint that carries
+    // no inertia at all, which both paths refuse.
+    let mut p = RobotParams::default();
+    p.drives.iter_mut().for_each(|d| d.rotor_inertia = 0.0);
+    let mut model = DynamicModel::new(&p);
+    let mut rng = Lcg(13);
+    for _ in 0..100 {
+        let (q, qd, tau) = (rng.vec6(3.0), rng.vec6(3.0), rng.vec6(300.0));
+        let reference = forward_dynamics_crba(&model, &q, &qd, &tau).unwrap();
+        assert!((aba(&model, &q, &qd, &tau).unwrap() - reference).norm() <= 1e-10 * reference.norm());
+    }
+    model.bodies[5].mass = 0.0;
+    model.bodies[5].first_moment = Vec3::zeros();
+    model.bodies[5].inertia = nalgebra::Matrix3::zeros();
+    let zero = Vec6::zeros();
+    assert!(aba(&model, &zero, &zero, &zero).is_none());
+    assert!(forward_dynamics_crba(&model, &zero, &zero, &zero).is_none());
 }
 
 #[test]

@@ -18,7 +18,7 @@ use super::{Mat6, Vec3, N_JOINTS};
 /// The algorithm's operations on a symmetric tensor (the six numbers of [`Inertia`]).
 impl Inertia {
     #[inline(always)]
-    fn column(&self, k: usize) -> Vec3 {
+    pub(super) fn column(&self, k: usize) -> Vec3 {
         match k {
             0 => Vec3::new(self.xx, self.xy, self.xz),
             1 => Vec3::new(self.xy, self.yy, self.yz),
@@ -31,7 +31,7 @@ impl Inertia {
     /// `ii' = c^2 ii - 2cs ij + s^2 jj`, `jj' = s^2 ii + 2cs ij + c^2 jj`,
     /// `ij' = cs (ii - jj) + (c^2 - s^2) ij`, `ik' = c ik - s jk`, `jk' = s ik + c jk`.
     #[inline(always)]
-    fn rotated(&self, r: &AxisRotation) -> Inertia {
+    pub(super) fn rotated(&self, r: &AxisRotation) -> Inertia {
         let (c, s) = (r.cos, r.sin);
         let turn = |ii: f64, jj: f64, ij: f64, ik: f64, jk: f64| {
             let (cc, ss, cs) = (c * c, s * s, c * s);

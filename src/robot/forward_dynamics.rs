@@ -3,11 +3,25 @@
 //! `(M(q) + diag(N^2 Jm)) qdd = tau - (C(q, qd) qd + g(q))`, where the bias
 //! `C qd + g` is the inverse dynamics at zero acceleration and `M` comes from the
 //! composite rigid body algorithm. For six joints the dense 6x6 Cholesky is cheap
-//! (about a tenth of the call) and exact to rounding. Per call, on the CI machine under
-//! load (criterion, `benches/dynamics.rs`): 0.67 us here against Pinocchio 4.1's
-//! `aba` at 3.5 us on the same URDF and load (`benches/pinocchio/`). An articulated-body
-//! version of our own has not been measured yet: it is the next candidate, since the
-//! RNEA bias pass and the CRBA are now most of the cost.
+//! (about a tenth of the call) and exact to rounding. Pinocchio 4.1's `aba` takes 3.5 us
+//! on the same URDF under load on the CI machine (`benches/pinocchio/`).
+//!
+//! # CRBA + Cholesky against our own articulated-body algorithm (chosen by measurement)
+//! [`super::aba`] is Featherstone's ABA written for this chain (coordinate-axis motion
+//! subspaces, closed-form axis rotations, 3x3 blocks of the articulated inertias,
+//! velocity products moved into the bias forces); it agrees with
+//! [`forward_dynamics_crba`] to 1e-12 relative (`tests/dynamics_laws.rs`) but is slower
+//! here, so [`forward_dynamics`] stays on the CRBA path. Measured on an idle machine, same build settings:
+//! - callgrind (`examples/profile_dynamics.rs`, 40 000 evaluations): 209.97 M
+//!   instructions in all (5249 per evaluation) with the CRBA path, 248.01 M (6200 per
+//!   evaluation, +951) with the ABA in its place;
+//! - criterion (`benches/dynamics.rs`): `forward_dynamics_crba` 0.67-0.69 us, `aba`
+//!   0.77-0.82 us; with the ABA in the hot path `system_evaluate` went 0.88 -> 0.94 us
+//!   and `rk4_step` 3.72 -> 3.80 us.
+//!
+//! The likely reason: five 6x6 congruences `X^T I^a X` of the articulated inertias (21 numbers each, the
+//! armature keeps `I^a S != 0`) cost more than the CRBA's composite rigid bodies
+//! (10 numbers each) plus the 6x6 factorization.
 
 use super::crba::mass_matrix;
 use super::dynamics::DynamicModel;
@@ -20,6 +34,11 @@ use super::{Mat6, Vec6};
 /// with the reflected rotor inertia on the diagonal. `None` when the inertia matrix
 /// is not positive definite (a parameter set without inertia on some joint).
 pub fn forward_dynamics(model: &DynamicModel, theta: &Vec6, theta_dot: &Vec6, tau: &Vec6) -> Option<Vec6> {
+    forward_dynamics_crba(model, theta, theta_dot, tau)
+}
+
+/// [`forward_dynamics`] by the mass matrix (CRBA), the RNEA bias and a Cholesky solve.
+pub fn forward_dynamics_crba(model: &DynamicModel, theta: &Vec6, theta_dot: &Vec6, tau: &Vec6) -> Option<Vec6> {
     let rot = model.rotations(theta);
     let bias = rnea(model, &rot, theta_dot, &Vec6::zeros(), &model.gravity);
     let inertia = mass_matrix(model, &rot) + Mat6::from_diagonal(&model.armature);

@@ -10,6 +10,7 @@
 //!   and gears live on physical angles: the J3 motor drives the physical J3 axis.
 //!
 //! Conversion is in [`joints`]; every function documents which convention it takes.
+pub mod aba;
 pub mod crba;
 pub mod drive;
 pub mod dynamics;

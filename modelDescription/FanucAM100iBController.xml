@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="Fanuc AM100iB controller" guid="{f5205d44-369f-1167-b69c-2a64c07d0d07}" description="Controller of the Fanuc AM100iB: a synchronised point-to-point reference trajectory (quintic time scaling, all moving joints start and stop together, within the joint speed limits times the speed override, dwells before and after; one of the paper's 11 experiments or given start and stop angles) and computed-torque control (inverse dynamics of the robot model with default parameters at the reference, through the gears and rotor inertias, friction feedforward, PD feedback critically damped at control.bandwidth). Measured joint angles and speeds in, driving torque of each motor out." generationTool="fanuc_am100ib 0.1.0 (Rust)" variableNamingConvention="structured">
+<fmiModelDescription fmiVersion="2.0" modelName="Fanuc AM100iB controller" guid="{376dcffb-2619-b850-6f27-5fbab75e7256}" description="Controller of the Fanuc AM100iB: a synchronised point-to-point reference trajectory (quintic time scaling, all moving joints start and stop together, within the joint speed limits times the speed override, dwells before and after; one of the paper's 11 experiments or given start and stop angles) and computed-torque control (inverse dynamics of the robot model with default parameters at the reference, through the gears and rotor inertias, friction feedforward, PD feedback critically damped at control.bandwidth). Measured joint angles and speeds in, driving torque of each motor out." generationTool="fanuc_am100ib 0.1.0 (Rust)" variableNamingConvention="structured">
   <CoSimulation modelIdentifier="FanucAM100iBController" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="false" maxOutputDerivativeOrder="0" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
   <UnitDefinitions>
     <Unit name="Hz">
@@ -28,27 +28,27 @@
     <Category name="logCalls" description="Every FMI function call with its arguments"/>
     <Category name="logAll" description="All of the above"/>
   </LogCategories>
-  <DefaultExperiment startTime="0" stopTime="2.0999999999999996" stepSize="0.001"/>
+  <DefaultExperiment startTime="0" stopTime="2.1" stepSize="0.001"/>
   <ModelVariables>
     <ScalarVariable name="time" valueReference="0" description="simulation time" causality="independent" variability="continuous">
       <Real unit="s"/>
     </ScalarVariable>
-    <ScalarVariable name="drive[1].torque" valueReference="101" description="driving torque for motor shaft 1 (the robot's drive[1].torque): inverse dynamics at the reference plus PD feedback on the measured angles and speeds" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="drive[1].torque" valueReference="101" description="driving torque for motor shaft 1 (the robot's drive[1].torque): inverse dynamics at the reference (rotor inertia included) through the gear, plus the friction model at the reference speed, plus PD feedback on the measured angles and speeds" causality="output" variability="continuous" initial="calculated">
       <Real unit="N.m"/>
     </ScalarVariable>
-    <ScalarVariable name="drive[2].torque" valueReference="102" description="driving torque for motor shaft 2 (the robot's drive[2].torque): inverse dynamics at the reference plus PD feedback on the measured angles and speeds" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="drive[2].torque" valueReference="102" description="driving torque for motor shaft 2 (the robot's drive[2].torque): inverse dynamics at the reference (rotor inertia included) through the gear, plus the friction model at the reference speed, plus PD feedback on the measured angles and speeds" causality="output" variability="continuous" initial="calculated">
       <Real unit="N.m"/>
     </ScalarVariable>
-    <ScalarVariable name="drive[3].torque" valueReference="103" description="driving torque for motor shaft 3 (the robot's drive[3].torque): inverse dynamics at the reference plus PD feedback on the measured angles and speeds" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="drive[3].torque" valueReference="103" description="driving torque for motor shaft 3 (the robot's drive[3].torque): inverse dynamics at the reference (rotor inertia included) through the gear, plus the friction model at the reference speed, plus PD feedback on the measured angles and speeds" causality="output" variability="continuous" initial="calculated">
       <Real unit="N.m"/>
     </ScalarVariable>
-    <ScalarVariable name="drive[4].torque" valueReference="104" description="driving torque for motor shaft 4 (the robot's drive[4].torque): inverse dynamics at the reference plus PD feedback on the measured angles and speeds" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="drive[4].torque" valueReference="104" description="driving torque for motor shaft 4 (the robot's drive[4].torque): inverse dynamics at the reference (rotor inertia included) through the gear, plus the friction model at the reference speed, plus PD feedback on the measured angles and speeds" causality="output" variability="continuous" initial="calculated">
       <Real unit="N.m"/>
     </ScalarVariable>
-    <ScalarVariable name="drive[5].torque" valueReference="105" description="driving torque for motor shaft 5 (the robot's drive[5].torque): inverse dynamics at the reference plus PD feedback on the measured angles and speeds" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="drive[5].torque" valueReference="105" description="driving torque for motor shaft 5 (the robot's drive[5].torque): inverse dynamics at the reference (rotor inertia included) through the gear, plus the friction model at the reference speed, plus PD feedback on the measured angles and speeds" causality="output" variability="continuous" initial="calculated">
       <Real unit="N.m"/>
     </ScalarVariable>
-    <ScalarVariable name="drive[6].torque" valueReference="106" description="driving torque for motor shaft 6 (the robot's drive[6].torque): inverse dynamics at the reference plus PD feedback on the measured angles and speeds" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="drive[6].torque" valueReference="106" description="driving torque for motor shaft 6 (the robot's drive[6].torque): inverse dynamics at the reference (rotor inertia included) through the gear, plus the friction model at the reference speed, plus PD feedback on the measured angles and speeds" causality="output" variability="continuous" initial="calculated">
       <Real unit="N.m"/>
     </ScalarVariable>
     <ScalarVariable name="joint[1].angle" valueReference="201" description="measured angle of J1 (the robot's joint[1].angle)" causality="input" variability="continuous">
@@ -141,9 +141,6 @@
     <ScalarVariable name="tracking[6].error" valueReference="326" description="tracking error of J6: reference[6].angle - joint[6].angle" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad" displayUnit="deg"/>
     </ScalarVariable>
-    <ScalarVariable name="trajectory.experiment" valueReference="1000" description="the paper's motion experiment 1..11 (its start and stop angles); 0: from trajectory.start[i] to trajectory.stop[i]" causality="parameter" variability="fixed">
-      <Integer start="1"/>
-    </ScalarVariable>
     <ScalarVariable name="trajectory.start[1]" valueReference="1001" description="start angle of J1 when trajectory.experiment = 0 [default: experiment 1's]" causality="parameter" variability="fixed">
       <Real unit="rad" displayUnit="deg" start="1.0471975511965976"/>
     </ScalarVariable>
@@ -191,6 +188,9 @@
     </ScalarVariable>
     <ScalarVariable name="control.bandwidth" valueReference="1030" description="natural frequency f &gt; 0 of the PD feedback, both poles of every axis at w = 2 pi f (critically damped): Kp = w^2, Kd = 2 w in acceleration units" causality="parameter" variability="fixed">
       <Real unit="Hz" start="10"/>
+    </ScalarVariable>
+    <ScalarVariable name="trajectory.experiment" valueReference="1040" description="the paper's motion experiment 1..11 (its start and stop angles); 0: from trajectory.start[i] to trajectory.stop[i]" causality="parameter" variability="fixed">
+      <Integer start="1"/>
     </ScalarVariable>
     <ScalarVariable name="trajectory.duration" valueReference="1100" description="whole duration of the trajectory: dwell before, motion, dwell after" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="s"/>

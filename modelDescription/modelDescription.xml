@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="Fanuc AM100iB" guid="{1da3bf8a-5ae9-4c93-a53f-96138570fdf1}" description="Fanuc AM100iB (ARC Mate 100iB) six-axis arc-welding robot: rigid-body dynamics with gear, rotor inertia and friction per axis; driving and friction torques on the motor shafts in; joint and motor kinematics, member and motor loading torques, motor currents, voltages and electrical power (equivalent DC motors), TCP pose and energies out." generationTool="fanuc_am100ib 0.1.0 (Rust)" variableNamingConvention="structured">
+<fmiModelDescription fmiVersion="2.0" modelName="Fanuc AM100iB" guid="{6fd56eac-1fc0-4eed-725c-edb16c7ee9f7}" description="Fanuc AM100iB (ARC Mate 100iB) six-axis arc-welding robot: rigid-body dynamics with gear, rotor inertia and friction per axis; driving and friction torques on the motor shafts in; joint and motor kinematics, member and motor loading torques, motor currents, voltages and electrical power (equivalent DC motors), TCP pose and energies out." generationTool="fanuc_am100ib 0.1.0 (Rust)" variableNamingConvention="structured">
   <CoSimulation modelIdentifier="FanucAM100iB" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="false" maxOutputDerivativeOrder="0" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
   <UnitDefinitions>
     <Unit name="A">
@@ -168,22 +168,22 @@
     <ScalarVariable name="joint[6].acceleration" valueReference="226" description="acceleration of J6" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad/s2" displayUnit="deg/s2"/>
     </ScalarVariable>
-    <ScalarVariable name="joint[1].torque" valueReference="231" description="loading torque of member 1: torque the drive transmits to the arm through physical axis 1" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="joint[1].torque" valueReference="231" description="loading torque of member 1: torque the drive transmits to the arm through physical axis 1 (J3: forearm relative to upper arm), i.e. the arm's inverse dynamics for the actual motion minus any hard-stop torque" causality="output" variability="continuous" initial="calculated">
       <Real unit="N.m"/>
     </ScalarVariable>
-    <ScalarVariable name="joint[2].torque" valueReference="232" description="loading torque of member 2: torque the drive transmits to the arm through physical axis 2" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="joint[2].torque" valueReference="232" description="loading torque of member 2: torque the drive transmits to the arm through physical axis 2 (J3: forearm relative to upper arm), i.e. the arm's inverse dynamics for the actual motion minus any hard-stop torque" causality="output" variability="continuous" initial="calculated">
       <Real unit="N.m"/>
     </ScalarVariable>
-    <ScalarVariable name="joint[3].torque" valueReference="233" description="loading torque of member 3: torque the drive transmits to the arm through physical axis 3" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="joint[3].torque" valueReference="233" description="loading torque of member 3: torque the drive transmits to the arm through physical axis 3 (J3: forearm relative to upper arm), i.e. the arm's inverse dynamics for the actual motion minus any hard-stop torque" causality="output" variability="continuous" initial="calculated">
       <Real unit="N.m"/>
     </ScalarVariable>
-    <ScalarVariable name="joint[4].torque" valueReference="234" description="loading torque of member 4: torque the drive transmits to the arm through physical axis 4" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="joint[4].torque" valueReference="234" description="loading torque of member 4: torque the drive transmits to the arm through physical axis 4 (J3: forearm relative to upper arm), i.e. the arm's inverse dynamics for the actual motion minus any hard-stop torque" causality="output" variability="continuous" initial="calculated">
       <Real unit="N.m"/>
     </ScalarVariable>
-    <ScalarVariable name="joint[5].torque" valueReference="235" description="loading torque of member 5: torque the drive transmits to the arm through physical axis 5" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="joint[5].torque" valueReference="235" description="loading torque of member 5: torque the drive transmits to the arm through physical axis 5 (J3: forearm relative to upper arm), i.e. the arm's inverse dynamics for the actual motion minus any hard-stop torque" causality="output" variability="continuous" initial="calculated">
       <Real unit="N.m"/>
     </ScalarVariable>
-    <ScalarVariable name="joint[6].torque" valueReference="236" description="loading torque of member 6: torque the drive transmits to the arm through physical axis 6" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="joint[6].torque" valueReference="236" description="loading torque of member 6: torque the drive transmits to the arm through physical axis 6 (J3: forearm relative to upper arm), i.e. the arm's inverse dynamics for the actual motion minus any hard-stop torque" causality="output" variability="continuous" initial="calculated">
       <Real unit="N.m"/>
     </ScalarVariable>
     <ScalarVariable name="motor[1].torque" valueReference="301" description="loading torque of motor shaft 1: joint[1].torque / drive[1].ratio" causality="output" variability="continuous" initial="calculated">
@@ -222,22 +222,22 @@
     <ScalarVariable name="motor[6].angle" valueReference="316" description="angle of motor shaft 6: drive[6].ratio times physical joint angle 6" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad" displayUnit="deg"/>
     </ScalarVariable>
-    <ScalarVariable name="motor[1].speed" valueReference="321" description="speed of motor shaft 1" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="motor[1].speed" valueReference="321" description="speed of motor shaft 1: drive[1].ratio times physical joint speed 1 (motor 3: J2 + J3 speed)" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad/s" displayUnit="deg/s"/>
     </ScalarVariable>
-    <ScalarVariable name="motor[2].speed" valueReference="322" description="speed of motor shaft 2" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="motor[2].speed" valueReference="322" description="speed of motor shaft 2: drive[2].ratio times physical joint speed 2 (motor 3: J2 + J3 speed)" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad/s" displayUnit="deg/s"/>
     </ScalarVariable>
-    <ScalarVariable name="motor[3].speed" valueReference="323" description="speed of motor shaft 3" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="motor[3].speed" valueReference="323" description="speed of motor shaft 3: drive[3].ratio times physical joint speed 3 (motor 3: J2 + J3 speed)" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad/s" displayUnit="deg/s"/>
     </ScalarVariable>
-    <ScalarVariable name="motor[4].speed" valueReference="324" description="speed of motor shaft 4" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="motor[4].speed" valueReference="324" description="speed of motor shaft 4: drive[4].ratio times physical joint speed 4 (motor 3: J2 + J3 speed)" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad/s" displayUnit="deg/s"/>
     </ScalarVariable>
-    <ScalarVariable name="motor[5].speed" valueReference="325" description="speed of motor shaft 5" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="motor[5].speed" valueReference="325" description="speed of motor shaft 5: drive[5].ratio times physical joint speed 5 (motor 3: J2 + J3 speed)" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad/s" displayUnit="deg/s"/>
     </ScalarVariable>
-    <ScalarVariable name="motor[6].speed" valueReference="326" description="speed of motor shaft 6" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="motor[6].speed" valueReference="326" description="speed of motor shaft 6: drive[6].ratio times physical joint speed 6 (motor 3: J2 + J3 speed)" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad/s" displayUnit="deg/s"/>
     </ScalarVariable>
     <ScalarVariable name="motor[1].power" valueReference="331" description="mechanical power of motor 1: drive[1].torque times motor[1].speed" causality="output" variability="continuous" initial="calculated">

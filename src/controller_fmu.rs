@@ -26,7 +26,7 @@
 //! | 201.., 211.. | inputs `joint[i].angle`, `joint[i].speed` |
 //! | 101.. | output `drive[i].torque` |
 //! | 301.., 311.., 321.. | outputs `reference[i].angle`, `reference[i].speed`, `tracking[i].error` |
-//! | 1000 | `trajectory.experiment` (Integer) |
+//! | 1040 | `trajectory.experiment` (Integer) |
 //! | 1001.., 1011.. | `trajectory.start[i]`, `trajectory.stop[i]` |
 //! | 1020, 1021, 1022 | `trajectory.override`, `trajectory.dwellBefore`, `trajectory.dwellAfter` |
 //! | 1030 | `control.bandwidth` |
@@ -53,7 +53,8 @@ const VR_JOINT_SPEED: u32 = 210;
 const VR_REFERENCE_ANGLE: u32 = 300;
 const VR_REFERENCE_SPEED: u32 = 310;
 const VR_TRACKING_ERROR: u32 = 320;
-const VR_EXPERIMENT: u32 = 1000;
+/// Integer parameter; kept apart from the Real value references (unique across types).
+const VR_EXPERIMENT: u32 = 1040;
 const VR_START: u32 = 1000;
 const VR_STOP: u32 = 1010;
 const VR_OVERRIDE: u32 = 1020;
@@ -200,7 +201,7 @@ angles and speeds in, driving torque of each motor out.";
         let inputs: Vec<u32> = (1..=N_JOINTS as u32).flat_map(|i| [VR_JOINT_ANGLE + i, VR_JOINT_SPEED + i]).collect();
         for i in 1..=N_JOINTS as u32 {
             v.push(real(format!("drive[{i}].torque"), VR_DRIVE_TORQUE + i, Output, Continuous, Some(Initial::Calculated), Some(u::TORQUE),
-                format!("driving torque for motor shaft {i} (the robot's drive[{i}].torque): inverse dynamics at the reference plus PD feedback on the measured angles and speeds"), None));
+                format!("driving torque for motor shaft {i} (the robot's drive[{i}].torque): inverse dynamics at the reference (rotor inertia included) through the gear, plus the friction model at the reference speed, plus PD feedback on the measured angles and speeds"), None));
             v.last_mut().expect("just pushed").input_dependencies = inputs.clone();
         }
         for i in 1..=N_JOINTS as u32 {
@@ -224,20 +225,6 @@ angles and speeds in, driving torque of each motor out.";
                 format!("tracking error of J{i}: reference[{i}].angle - joint[{i}].angle"), None));
             v.last_mut().expect("just pushed").input_dependencies = vec![VR_JOINT_ANGLE + i];
         }
-        v.push(Variable {
-            name: "trajectory.experiment".into(),
-            value_reference: VR_EXPERIMENT,
-            var_type: VarType::Integer,
-            causality: Parameter,
-            variability: Fixed,
-            initial: None,
-            unit: None,
-            description: format!("the paper's motion experiment 1..{EXPERIMENT_COUNT} (its start and stop angles); 0: from trajectory.start[i] to trajectory.stop[i]"),
-            start: Some(Start::Integer(DEFAULT_EXPERIMENT)),
-            input_dependencies: Vec::new(),
-            min: None,
-            max: None,
-        });
         for (base, what, pose) in [(VR_START, "start", &d.start), (VR_STOP, "stop", &d.stop)] {
             for i in 1..=N_JOINTS as u32 {
                 v.push(real(format!("trajectory.{what}[{i}]"), base + i, Parameter, Fixed, None, Some(u::ANGLE),
@@ -258,6 +245,20 @@ angles and speeds in, driving torque of each motor out.";
         }
         v.push(real("control.bandwidth".into(), VR_BANDWIDTH, Parameter, Fixed, None, Some(u::FREQUENCY),
             "natural frequency f > 0 of the PD feedback, both poles of every axis at w = 2 pi f (critically damped): Kp = w^2, Kd = 2 w in acceleration units".into(), Some(d.bandwidth)));
+        v.push(Variable {
+            name: "trajectory.experiment".into(),
+            value_reference: VR_EXPERIMENT,
+            var_type: VarType::Integer,
+            causality: Parameter,
+            variability: Fixed,
+            initial: None,
+            unit: None,
+            description: format!("the paper's motion experiment 1..{EXPERIMENT_COUNT} (its start and stop angles); 0: from trajectory.start[i] to trajectory.stop[i]"),
+            start: Some(Start::Integer(DEFAULT_EXPERIMENT)),
+            input_dependencies: Vec::new(),
+            min: None,
+            max: None,
+        });
         v.push(real("trajectory.duration".into(), VR_DURATION, CalculatedParameter, Fixed, Some(Initial::Calculated), Some(u::TIME),
             "whole duration of the trajectory: dwell before, motion, dwell after".into(), None));
         v
@@ -265,7 +266,8 @@ angles and speeds in, driving torque of each motor out.";
 
     fn default_experiment() -> (f64, f64, f64) {
         let stop = Settings::default().controller().expect("the default settings are valid").trajectory.duration();
-        (0.0, stop, 1e-3)
+        // Rounded to the microsecond so that the modelDescription shows 2.1, not 2.0999999999999996.
+        (0.0, (stop * 1e6).round() / 1e6, 1e-3)
     }
 
     fn new() -> Self {
@@ -466,7 +468,10 @@ mod tests {
         let (start, stop, step) = ControllerFmu::default_experiment();
         assert_eq!((start, step), (0.0, 1e-3));
         assert!((stop - (0.1 + 1.5 + 0.5)).abs() < 1e-12, "{stop}");
-        assert_eq!(ControllerFmu::new().get_real(VR_DURATION).unwrap(), stop);
+        // The DefaultExperiment's stop time is the duration rounded to the microsecond.
+        let duration = ControllerFmu::new().get_real(VR_DURATION).unwrap();
+        assert!((duration - stop).abs() <= 5e-7, "{duration} vs {stop}");
+        assert_eq!(stop, 2.1);
     }
 
     #[test]

@@ -26,14 +26,17 @@ use crate::robot::motor::electrics;
 use crate::robot::params::{parameter_table, ParamSpec, RobotParams};
 use crate::robot::system::RobotSystem;
 use crate::robot::{Vec3, Vec6, N_JOINTS};
+use crate::sim::stability::check_step;
 use crate::sim::{advance, State};
 use crate::units::{self as u, unit_of};
 use crate::variables::{axis_of, real, Causality, Initial, Start, Unit, VarType, Variability, Variable};
 
-/// Default internal integration step (s); see the accuracy tests in `tests/integration.rs`.
+/// Default internal integration step (s); see the accuracy tests in `tests/dynamics_laws.rs`.
 pub const DEFAULT_SOLVER_STEP: f64 = 1.0e-3;
 /// Bounds of `solver.step` (s): below 1e-7 s a communication step of 1 s would take
-/// 10^7 substeps; above 0.1 s RK4 is unstable against the default hard stops (15 Hz).
+/// 10^7 substeps; 0.1 s is a hard cap. Within them, `exit_initialization` refuses a step
+/// too large for the stiffest mode of the parameter set (`sim::stability`): with the
+/// default hard stops that is about 26 ms (J6, the smallest inertia).
 pub const MIN_SOLVER_STEP: f64 = 1.0e-7;
 pub const MAX_SOLVER_STEP: f64 = 0.1;
 
@@ -288,10 +291,10 @@ motors), TCP pose and energies out.";
             (VR_JOINT_ANGLE, "joint[{i}].angle", u::ANGLE, "angle of J{i}{c}; its start value is the initial angle", false),
             (VR_JOINT_SPEED, "joint[{i}].speed", u::ANGULAR_VELOCITY, "speed of J{i}{c}; its start value is the initial speed", false),
             (VR_JOINT_ACCELERATION, "joint[{i}].acceleration", u::ANGULAR_ACCELERATION, "acceleration of J{i}{c}", true),
-            (VR_JOINT_TORQUE, "joint[{i}].torque", u::TORQUE, "loading torque of member {i}: torque the drive transmits to the arm through physical axis {i}", true),
+            (VR_JOINT_TORQUE, "joint[{i}].torque", u::TORQUE, "loading torque of member {i}: torque the drive transmits to the arm through physical axis {i} (J3: forearm relative to upper arm), i.e. the arm's inverse dynamics for the actual motion minus any hard-stop torque", true),
             (VR_MOTOR_TORQUE, "motor[{i}].torque", u::TORQUE, "loading torque of motor shaft {i}: joint[{i}].torque / drive[{i}].ratio", true),
             (VR_MOTOR_ANGLE, "motor[{i}].angle", u::ANGLE, "angle of motor shaft {i}: drive[{i}].ratio times physical joint angle {i}", false),
-            (VR_MOTOR_SPEED, "motor[{i}].speed", u::ANGULAR_VELOCITY, "speed of motor shaft {i}", false),
+            (VR_MOTOR_SPEED, "motor[{i}].speed", u::ANGULAR_VELOCITY, "speed of motor shaft {i}: drive[{i}].ratio times physical joint speed {i} (motor 3: J2 + J3 speed)", false),
             (VR_MOTOR_POWER, "motor[{i}].power", u::POWER, "mechanical power of motor {i}: drive[{i}].torque times motor[{i}].speed", true),
             (VR_MOTOR_CURRENT, "motor[{i}].current", u::CURRENT, "current of motor {i} (equivalent DC motor): drive[{i}].torque / motor[{i}].torqueConstant", true),
             (VR_MOTOR_VOLTAGE, "motor[{i}].voltage", u::VOLTAGE, "terminal voltage of motor {i} (equivalent DC motor, no inductance): motor[{i}].resistance * motor[{i}].current + motor[{i}].backEmfConstant * motor[{i}].speed", true),
@@ -480,6 +483,7 @@ motors), TCP pose and energies out.";
                 "the inertia matrix is not positive definite with these parameters: every joint needs link or rotor inertia".into(),
             ));
         }
+        check_step(&self.system, &self.start_angle, self.solver_step).map_err(ModelError)?;
         self.initialized = true;
         Ok(())
     }

@@ -89,7 +89,8 @@ fn closed_loop() -> (Vec6, Vec6, f64) {
     assert_eq!(exit(&robot), fmi2OK, "{}", robot.last());
     let (_, duration) = ctrl.get_real(&[vr::<ControllerFmu>("trajectory.duration")]);
     assert!((duration[0] - trajectory.duration()).abs() < 1e-15, "{duration:?}");
-    assert_eq!(duration[0], ControllerFmu::default_experiment().1);
+    // The DefaultExperiment's stop time is the duration rounded to the microsecond.
+    assert!((duration[0] - ControllerFmu::default_experiment().1).abs() <= 5e-7, "{duration:?}");
     let steps = (duration[0] / H).ceil() as usize;
     let mut worst = 0.0f64;
     for _ in 0..steps {

@@ -515,8 +515,9 @@ impl RobotParams {
     }
 
     /// Checks that need several values at once: physically valid inertia tensors
-    /// (positive semi-definite, triangle inequality), ordered limits, and a mass
-    /// matrix that stays invertible (every joint has rotor inertia or link inertia).
+    /// (positive semi-definite, triangle inequality) and ordered limits. Whether the
+    /// whole mass matrix is invertible is found by the forward dynamics (the FMU refuses
+    /// such a set at the end of initialization).
     pub fn validate(&self) -> Result<(), String> {
         for (l, link) in self.links.iter().enumerate() {
             check_inertia(&format!("link[{}]", l + 1), &link.inertia)?;

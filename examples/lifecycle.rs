@@ -1,28 +1,74 @@
-//! The whole life of FMU instances, repeated, through the exported `fmi2*`
-//! functions: for valgrind memcheck (`build/memcheck`), which must find no
-//! invalid access and no leak.
+//! The whole life of FMU instances, repeated, through the `fmi2*` functions of
+//! each FMU: for valgrind memcheck (`build/memcheck`), which must find no
+//! invalid access and no leak. One cycle, written once ([`lifecycle!`]), for
+//! both models: the robot (`RobotFmu`, through its exported `#[no_mangle]`
+//! symbols, as its cdylib defines them) and the controller (`ControllerFmu`,
+//! through the same forwarding functions, mangled so that they do not collide
+//! with the robot's). What differs between the models is in [`Lifecycle`].
 //!
 //! Each cycle: instantiate, set start values and parameters, initialize, step
-//! with inputs set and every Real read, get / serialize / deserialize / set FMU
-//! states (also into a second instance), refused calls (error paths, a
-//! truncated state, a huge step that is discarded), reset, run again,
-//! terminate, free.
+//! with every Real input set and every Real read, get / serialize / deserialize
+//! / set FMU states (also into a second instance), refused calls (error paths,
+//! a truncated state, a huge step: discarded by the robot, completed by the
+//! controller), reset, run again, terminate, free.
 //!
-//! `cargo run --release --example lifecycle [cycles]` (default 20).
+//! `cargo run --release --example lifecycle [cycles] [robot|controller|both]`
+//! (default 20 cycles, both models).
 
 use std::ffi::{c_char, CStr};
 use std::ptr::{null, null_mut};
 use std::sync::atomic::{AtomicUsize, Ordering};
 
-use fanuc_am100ib::fmi2::guid;
+use fanuc_am100ib::controller_fmu::ControllerFmu;
 use fanuc_am100ib::fmi2::types::*;
 use fanuc_am100ib::fmi2::FmuModel;
 use fanuc_am100ib::fmu::RobotFmu;
+use fanuc_am100ib::variables::{Causality, VarType};
 use fmi2Status::*;
 
-// The 34 exported `fmi2*` symbols of the robot, defined in this example exactly as the
-// FMU's cdylib (fmus/robot/src/lib.rs) defines them (the library crate is an rlib without them).
-fanuc_am100ib::export_fmi2!(fanuc_am100ib::fmu::RobotFmu);
+/// What the cycle needs to know about a model (variables by name).
+trait Lifecycle: FmuModel {
+    /// Real start values and parameters set before initialization.
+    const START_REALS: &'static [(&'static str, f64)];
+    const START_INTEGERS: &'static [(&'static str, i32)];
+    /// Booleans set to true before initialization.
+    const START_BOOLEANS: &'static [&'static str];
+    /// The status of a communication step of 1e300 s.
+    const HUGE_STEP: fmi2Status;
+}
+
+impl Lifecycle for RobotFmu {
+    const START_REALS: &'static [(&'static str, f64)] = &[("joint[2].angle", 0.1), ("joint[3].angle", -0.2)];
+    const START_INTEGERS: &'static [(&'static str, i32)] = &[];
+    const START_BOOLEANS: &'static [&'static str] = &["hardStops.enabled"];
+    const HUGE_STEP: fmi2Status = fmi2Discard; // more than MAX_SUBSTEPS RK4 steps
+}
+
+impl Lifecycle for ControllerFmu {
+    const START_REALS: &'static [(&'static str, f64)] = &[("trajectory.override", 0.8), ("trajectory.dwellBefore", 0.05)];
+    const START_INTEGERS: &'static [(&'static str, i32)] = &[("trajectory.experiment", 2)];
+    const START_BOOLEANS: &'static [&'static str] = &[];
+    const HUGE_STEP: fmi2Status = fmi2OK; // static: every step completes
+}
+
+fn vr<M: FmuModel>(name: &str) -> u32 {
+    M::variables().into_iter().find(|v| v.name == name).unwrap_or_else(|| panic!("{}: no {name}", M::MODEL_IDENTIFIER)).value_reference
+}
+
+/// Value references of the Real inputs (set before every step) and of all Reals (read after it).
+struct Io {
+    inputs: Vec<u32>,
+    reals: Vec<u32>,
+}
+
+/// Value references of the Real variables of `M`, all or only the inputs.
+fn reals<M: FmuModel>(inputs_only: bool) -> Vec<u32> {
+    M::variables()
+        .iter()
+        .filter(|v| v.var_type == VarType::Real && (!inputs_only || v.causality == Causality::Input))
+        .map(|v| v.value_reference)
+        .collect()
+}
 
 static MESSAGES: AtomicUsize = AtomicUsize::new(0);
 
@@ -59,112 +105,153 @@ fn callbacks() -> fmi2CallbackFunctions {
     }
 }
 
-fn ok(status: fmi2Status, what: &str) {
+pub fn ok(status: fmi2Status, what: &str) {
     assert_eq!(status, fmi2OK, "{what}");
 }
 
-unsafe fn instantiate(name: &CStr, functions: &fmi2CallbackFunctions, logging_on: bool) -> fmi2Component {
-    let g = std::ffi::CString::new(guid::<RobotFmu>()).unwrap();
-    let c = crate::fmi2Instantiate(
-        name.as_ptr(),
-        fmi2CoSimulation,
-        g.as_ptr(),
-        c"file:///tmp/lifecycle%20test/resources".as_ptr(),
-        functions,
-        fmi2False,
-        logging_on as fmi2Boolean,
-    );
-    assert!(!c.is_null());
-    c
+/// The cycle for one model, in module `$module` beside that model's `fmi2*`
+/// functions (`$functions!` defines them there).
+macro_rules! lifecycle {
+    ($module:ident, $model:ty, $functions:item) => {
+        mod $module {
+        use super::*;
+        use fanuc_am100ib::fmi2::guid;
+
+        type M = $model;
+        $functions
+
+        unsafe fn instantiate(name: &CStr, functions: &fmi2CallbackFunctions, logging_on: bool) -> fmi2Component {
+            let g = std::ffi::CString::new(guid::<M>()).unwrap();
+            let c = fmi2Instantiate(
+                name.as_ptr(),
+                fmi2CoSimulation,
+                g.as_ptr(),
+                c"file:///tmp/lifecycle%20test/resources".as_ptr(),
+                functions,
+                fmi2False,
+                logging_on as fmi2Boolean,
+            );
+            assert!(!c.is_null());
+            c
+        }
+
+        unsafe fn initialize(c: fmi2Component) {
+            ok(fmi2SetupExperiment(c, fmi2False, 0.0, 0.0, fmi2False, 0.0), "setup");
+            ok(fmi2EnterInitializationMode(c), "enter");
+            ok(fmi2ExitInitializationMode(c), "exit");
+        }
+
+        /// `n` steps of 0.01 s from `t` with inputs set before each; the last outputs.
+        unsafe fn run(c: fmi2Component, t: &mut f64, n: usize, io: &Io) -> Vec<f64> {
+            let (inputs, reals) = (&io.inputs, &io.reals);
+            let mut out = vec![0.0; reals.len()];
+            for k in 0..n {
+                let u: Vec<f64> = (0..inputs.len()).map(|i| ((k + i) as f64 * 0.1).sin()).collect();
+                ok(fmi2SetReal(c, inputs.as_ptr(), inputs.len(), u.as_ptr()), "set inputs");
+                ok(fmi2DoStep(c, *t, 0.01, fmi2True), "step");
+                *t += 0.01;
+                ok(fmi2GetReal(c, reals.as_ptr(), reals.len(), out.as_mut_ptr()), "get reals");
+            }
+            out
+        }
+
+        unsafe fn serialize(c: fmi2Component, s: fmi2FMUstate) -> Vec<c_char> {
+            let mut n = 0;
+            ok(fmi2SerializedFMUstateSize(c, s, &mut n), "size");
+            let mut buf = vec![0 as c_char; n];
+            ok(fmi2SerializeFMUstate(c, s, buf.as_mut_ptr(), n), "serialize");
+            buf
+        }
+
+        pub unsafe fn cycle(functions: &fmi2CallbackFunctions, io: &Io, k: usize) {
+            let a = instantiate(c"lifecycle a", functions, k % 2 == 0);
+            ok(fmi2SetDebugLogging(a, fmi2True, 1, [c"logStatusError".as_ptr()].as_ptr()), "debug logging");
+            for &(name, value) in M::START_REALS {
+                ok(fmi2SetReal(a, &super::vr::<M>(name), 1, &value), name);
+            }
+            for &(name, value) in M::START_INTEGERS {
+                ok(fmi2SetInteger(a, &super::vr::<M>(name), 1, &value), name);
+            }
+            for &name in M::START_BOOLEANS {
+                ok(fmi2SetBoolean(a, &super::vr::<M>(name), 1, &fmi2True), name);
+            }
+            initialize(a);
+            let mut t = 0.0;
+            run(a, &mut t, 20, io);
+
+            // FMU state: get, serialize, deserialize, set; into a second instance too.
+            let mut s = null_mut();
+            ok(fmi2GetFMUstate(a, &mut s), "get state");
+            let bytes = serialize(a, s);
+            let t_saved = t;
+            let after = run(a, &mut t, 10, io);
+            ok(fmi2GetFMUstate(a, &mut s), "get state into the existing one");
+            ok(fmi2SetFMUstate(a, s), "set state");
+            let b = instantiate(c"lifecycle b", functions, false);
+            let mut sb = null_mut();
+            ok(fmi2DeSerializeFMUstate(b, bytes.as_ptr(), bytes.len(), &mut sb), "deserialize");
+            ok(fmi2DeSerializeFMUstate(b, bytes.as_ptr(), bytes.len(), &mut sb), "deserialize into the existing one");
+            ok(fmi2SetFMUstate(b, sb), "set deserialized state");
+            let mut tb = t_saved;
+            assert_eq!(run(b, &mut tb, 10, io), after, "the restored instance continues identically");
+
+            // Refusals: a truncated state, an unknown variable, a huge step (discarded).
+            let mut bad = null_mut();
+            assert_eq!(fmi2DeSerializeFMUstate(b, bytes.as_ptr(), bytes.len() / 2, &mut bad), fmi2Error);
+            assert!(bad.is_null());
+            ok(fmi2SetFMUstate(b, sb), "restore after the error");
+            assert_eq!(fmi2GetReal(b, &99_999, 1, &mut 0.0), fmi2Error);
+            ok(fmi2SetFMUstate(b, sb), "restore after the error");
+            assert_eq!(fmi2DoStep(b, t_saved, 1e300, fmi2True), M::HUGE_STEP);
+            ok(fmi2FreeFMUstate(b, &mut sb), "free state b");
+            ok(fmi2Terminate(b), "terminate b");
+            fmi2FreeInstance(b);
+
+            // Reset and a second run in the same instance.
+            ok(fmi2Reset(a), "reset");
+            initialize(a);
+            let mut t = 0.0;
+            run(a, &mut t, 20, io);
+            ok(fmi2FreeFMUstate(a, &mut s), "free state a");
+            ok(fmi2Terminate(a), "terminate a");
+            fmi2FreeInstance(a);
+        }
+        }
+    };
 }
 
-unsafe fn initialize(c: fmi2Component) {
-    ok(crate::fmi2SetupExperiment(c, fmi2False, 0.0, 0.0, fmi2False, 0.0), "setup");
-    ok(crate::fmi2EnterInitializationMode(c), "enter");
-    ok(crate::fmi2ExitInitializationMode(c), "exit");
-}
+// The 34 exported symbols of the robot, defined in this example exactly as the FMU's
+// cdylib (fmus/robot/src/lib.rs) defines them (the library crate is an rlib without them).
+lifecycle!(robot, RobotFmu, fanuc_am100ib::export_fmi2!(fanuc_am100ib::fmu::RobotFmu););
+// The controller's, the same forwarding functions without #[no_mangle] (one binary
+// can export only one FMU's symbols); its cdylib is fmus/controller/.
+lifecycle!(controller, ControllerFmu, fanuc_am100ib::__fmi2_functions!([] fanuc_am100ib::controller_fmu::ControllerFmu););
 
-/// `n` steps of 0.01 s from `t` with inputs set before each; the last outputs.
-unsafe fn run(c: fmi2Component, t: &mut f64, n: usize, reals: &[u32]) -> Vec<f64> {
-    let inputs: Vec<u32> = (101..=106).collect();
-    let mut out = vec![0.0; reals.len()];
-    for k in 0..n {
-        let u: Vec<f64> = (0..6).map(|i| ((k + i) as f64 * 0.1).sin()).collect();
-        ok(crate::fmi2SetReal(c, inputs.as_ptr(), inputs.len(), u.as_ptr()), "set inputs");
-        ok(crate::fmi2DoStep(c, *t, 0.01, fmi2True), "step");
-        *t += 0.01;
-        ok(crate::fmi2GetReal(c, reals.as_ptr(), reals.len(), out.as_mut_ptr()), "get reals");
+/// `cycles` cycles of `M`.
+fn cycles<M: Lifecycle>(cycles: usize, functions: &fmi2CallbackFunctions, cycle: unsafe fn(&fmi2CallbackFunctions, &Io, usize)) {
+    let io = Io { inputs: reals::<M>(true), reals: reals::<M>(false) };
+    for k in 0..cycles {
+        unsafe { cycle(functions, &io, k) };
     }
-    out
-}
-
-unsafe fn serialize(c: fmi2Component, s: fmi2FMUstate) -> Vec<c_char> {
-    let mut n = 0;
-    ok(crate::fmi2SerializedFMUstateSize(c, s, &mut n), "size");
-    let mut buf = vec![0 as c_char; n];
-    ok(crate::fmi2SerializeFMUstate(c, s, buf.as_mut_ptr(), n), "serialize");
-    buf
-}
-
-unsafe fn cycle(functions: &fmi2CallbackFunctions, reals: &[u32], k: usize) {
-    let a = instantiate(c"lifecycle a", functions, k % 2 == 0);
-    ok(crate::fmi2SetDebugLogging(a, fmi2True, 1, [c"logStatusError".as_ptr()].as_ptr()), "debug logging");
-    let start = [0.1, -0.2];
-    ok(crate::fmi2SetReal(a, [202, 203].as_ptr(), 2, start.as_ptr()), "start angles");
-    ok(crate::fmi2SetBoolean(a, &2001, 1, &fmi2True), "hard stops");
-    initialize(a);
-    let mut t = 0.0;
-    run(a, &mut t, 20, reals);
-
-    // FMU state: get, serialize, deserialize, set; into a second instance too.
-    let mut s = null_mut();
-    ok(crate::fmi2GetFMUstate(a, &mut s), "get state");
-    let bytes = serialize(a, s);
-    let t_saved = t;
-    let after = run(a, &mut t, 10, reals);
-    ok(crate::fmi2GetFMUstate(a, &mut s), "get state into the existing one");
-    ok(crate::fmi2SetFMUstate(a, s), "set state");
-    let b = instantiate(c"lifecycle b", functions, false);
-    let mut sb = null_mut();
-    ok(crate::fmi2DeSerializeFMUstate(b, bytes.as_ptr(), bytes.len(), &mut sb), "deserialize");
-    ok(crate::fmi2DeSerializeFMUstate(b, bytes.as_ptr(), bytes.len(), &mut sb), "deserialize into the existing one");
-    ok(crate::fmi2SetFMUstate(b, sb), "set deserialized state");
-    let mut tb = t_saved;
-    assert_eq!(run(b, &mut tb, 10, reals), after, "the restored instance continues identically");
-
-    // Refusals: a truncated state, an unknown variable, a huge step (discarded).
-    let mut bad = null_mut();
-    assert_eq!(crate::fmi2DeSerializeFMUstate(b, bytes.as_ptr(), bytes.len() / 2, &mut bad), fmi2Error);
-    assert!(bad.is_null());
-    ok(crate::fmi2SetFMUstate(b, sb), "restore after the error");
-    assert_eq!(crate::fmi2GetReal(b, &99_999, 1, &mut 0.0), fmi2Error);
-    ok(crate::fmi2SetFMUstate(b, sb), "restore after the error");
-    assert_eq!(crate::fmi2DoStep(b, t_saved, 1e300, fmi2True), fmi2Discard);
-    ok(crate::fmi2FreeFMUstate(b, &mut sb), "free state b");
-    ok(crate::fmi2Terminate(b), "terminate b");
-    crate::fmi2FreeInstance(b);
-
-    // Reset and a second run in the same instance.
-    ok(crate::fmi2Reset(a), "reset");
-    initialize(a);
-    let mut t = 0.0;
-    run(a, &mut t, 20, reals);
-    ok(crate::fmi2FreeFMUstate(a, &mut s), "free state a");
-    ok(crate::fmi2Terminate(a), "terminate a");
-    crate::fmi2FreeInstance(a);
+    println!("lifecycle: {} {cycles} cycles, {} log messages so far", M::MODEL_IDENTIFIER, MESSAGES.load(Ordering::Relaxed));
 }
 
 fn main() {
-    let cycles: usize = std::env::args().nth(1).map_or(20, |a| a.parse().expect("cycles"));
-    let reals: Vec<u32> =
-        RobotFmu::variables().iter().filter(|v| v.var_type == fanuc_am100ib::variables::VarType::Real).map(|v| v.value_reference).collect();
+    let n: usize = std::env::args().nth(1).map_or(20, |a| a.parse().expect("cycles"));
+    let which = std::env::args().nth(2).unwrap_or_else(|| "both".into());
     let functions = callbacks();
     unsafe {
-        assert_eq!(CStr::from_ptr(crate::fmi2GetVersion()), c"2.0");
-        assert!(crate::fmi2Instantiate(null(), fmi2CoSimulation, null(), null(), &functions, 0, 0).is_null());
-        for k in 0..cycles {
-            cycle(&functions, &reals, k);
-        }
+        assert_eq!(CStr::from_ptr(robot::fmi2GetVersion()), c"2.0");
+        assert!(robot::fmi2Instantiate(null(), fmi2CoSimulation, null(), null(), &functions, 0, 0).is_null());
+        assert!(controller::fmi2Instantiate(null(), fmi2CoSimulation, null(), null(), &functions, 0, 0).is_null());
     }
-    println!("lifecycle: {cycles} cycles, {} log messages", MESSAGES.load(Ordering::Relaxed));
+    match which.as_str() {
+        "robot" => cycles::<RobotFmu>(n, &functions, robot::cycle),
+        "controller" => cycles::<ControllerFmu>(n, &functions, controller::cycle),
+        "both" => {
+            cycles::<RobotFmu>(n, &functions, robot::cycle);
+            cycles::<ControllerFmu>(n, &functions, controller::cycle);
+        }
+        other => panic!("model {other:?}: robot, controller or both"),
+    }
 }

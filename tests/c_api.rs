@@ -665,15 +665,19 @@ fn in_state(state: State) -> Fmu {
 /// expectations, shared with the robot's `tests/robot_reliability.rs`).
 impl conformance::Subject for Dummy {
     const REAL_INPUT: u32 = F;
-    const DISCARDING_INPUT: f64 = 2.0 * HUGE_FORCE;
+    const DISCARDING_INPUT: Option<f64> = Some(2.0 * HUGE_FORCE);
     const REAL: u32 = X;
-    const INTEGER: Option<u32> = Some(STEPS);
-    const BOOLEAN: Option<u32> = Some(DAMPED);
+    fn integer() -> Option<u32> {
+        Some(STEPS)
+    }
+    fn boolean() -> Option<u32> {
+        Some(DAMPED)
+    }
 }
 
 #[test]
 fn every_function_in_every_state_follows_the_standard_table() {
-    assert_eq!(conformance::walk::<D>(), 34 * 8);
+    assert_eq!(conformance::walk::<D>(), conformance::Walked { checked: 34 * 8, unreachable: 0 });
 }
 
 #[test]

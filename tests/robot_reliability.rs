@@ -30,10 +30,14 @@ fanuc_am100ib::export_fmi2!(fanuc_am100ib::fmu::RobotFmu);
 
 impl Subject for RobotFmu {
     const REAL_INPUT: u32 = 102; // drive[2].torque
-    const DISCARDING_INPUT: f64 = 1e12;
+    const DISCARDING_INPUT: Option<f64> = Some(1e12);
     const REAL: u32 = 201; // joint[1].angle
-    const INTEGER: Option<u32> = None;
-    const BOOLEAN: Option<u32> = Some(2001); // hardStops.enabled
+    fn integer() -> Option<u32> {
+        None
+    }
+    fn boolean() -> Option<u32> {
+        Some(2001) // hardStops.enabled
+    }
 }
 
 #[test]
@@ -41,13 +45,12 @@ fn the_subject_value_references_are_the_named_variables() {
     let name = |vr: u32| RobotFmu::variables().into_iter().find(|v| v.value_reference == vr).unwrap().name;
     assert_eq!(name(RobotFmu::REAL_INPUT), "drive[2].torque");
     assert_eq!(name(RobotFmu::REAL), "joint[1].angle");
-    assert_eq!(name(RobotFmu::BOOLEAN.unwrap()), "hardStops.enabled");
+    assert_eq!(name(RobotFmu::boolean().unwrap()), "hardStops.enabled");
 }
 
 #[test]
 fn every_function_in_every_state_for_the_robot() {
-    let cells = conformance::walk::<RobotFmu>();
-    assert_eq!(cells, 34 * 8);
+    assert_eq!(conformance::walk::<RobotFmu>(), conformance::Walked { checked: 34 * 8, unreachable: 0 });
 }
 
 /// Deserialize `bytes` through the exported symbol; the status and the last message.

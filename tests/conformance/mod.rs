@@ -4,12 +4,18 @@
 //!
 //! [`TABLE`] is the one table of expectations; [`walk`] checks all of it for
 //! a model: `tests/c_api.rs` walks it for the dummy model,
-//! `tests/conformance_robot.rs` for the real `RobotFmu`. The allowed/refused
+//! `tests/robot_reliability.rs` for the real `RobotFmu`,
+//! `tests/controller_reliability.rs` for `ControllerFmu`. What differs between
+//! models is only in their [`Subject`] adapter (a few value references, and
+//! which input makes a step discard, if any). The allowed/refused
 //! pattern is the standard's co-simulation table (FMI 2.0.x section 4.2.4),
 //! written out independently of the layer's masks (`Call::allowed_in`).
 //!
 //! States: `StepInProgress` and `StepCanceled` cannot be reached (the FMU is
-//! synchronous). `Fatal` is reached only through a panic inside the model,
+//! synchronous). `StepFailed` is reached only through a discarded step; for a
+//! model that never discards (`Subject::DISCARDING_INPUT` is `None`, the
+//! controller) that column is unreachable: it is not walked, and instead the
+//! walker checks that the step the robot would discard completes. `Fatal` is reached only through a panic inside the model,
 //! which a correct model never raises; the `Fatal` column is therefore walked
 //! on [`Faulty<M>`], the model wrapped with an injectable panic (everything
 //! else delegated), the only way to get there.
@@ -119,12 +125,16 @@ pub const TABLE: [(&str, [E; 8]); 34] = [
 pub trait Subject: FmuModel {
     /// A Real input (settable in Instantiated, InitializationMode, StepComplete).
     const REAL_INPUT: u32;
-    /// A value of [`Subject::REAL_INPUT`] that makes the next step end in `fmi2Discard`.
-    const DISCARDING_INPUT: f64;
-    /// A readable Real, Integer and Boolean variable, if the model has one.
+    /// A value of [`Subject::REAL_INPUT`] that makes the next step end in
+    /// `fmi2Discard`; `None` if the model never discards a step (then
+    /// `StepFailed` cannot be reached and its column is not walked).
+    const DISCARDING_INPUT: Option<f64>;
+    /// A readable Real variable.
     const REAL: u32;
-    const INTEGER: Option<u32>;
-    const BOOLEAN: Option<u32>;
+    /// A readable Integer and Boolean variable, if the model has one (functions,
+    /// so that an adapter may look them up by name).
+    fn integer() -> Option<u32>;
+    fn boolean() -> Option<u32>;
 }
 
 /// A value of `REAL_INPUT` that arms the injected panic of [`Faulty`].
@@ -203,10 +213,14 @@ impl<M: Subject> FmuModel for Faulty<M> {
 // The variable constants of `M` serve `Faulty<M>` too.
 impl<M: Subject> Subject for Faulty<M> {
     const REAL_INPUT: u32 = M::REAL_INPUT;
-    const DISCARDING_INPUT: f64 = M::DISCARDING_INPUT;
+    const DISCARDING_INPUT: Option<f64> = M::DISCARDING_INPUT;
     const REAL: u32 = M::REAL;
-    const INTEGER: Option<u32> = M::INTEGER;
-    const BOOLEAN: Option<u32> = M::BOOLEAN;
+    fn integer() -> Option<u32> {
+        M::integer()
+    }
+    fn boolean() -> Option<u32> {
+        M::boolean()
+    }
 }
 
 /// A fresh instance driven to `state` (`Fatal` only for a `Faulty` model).
@@ -224,8 +238,9 @@ pub fn in_state<M: Subject>(state: State) -> Inst<M> {
         },
         State::StepComplete => to_step_complete(&f),
         State::StepFailed => {
+            let discarding = M::DISCARDING_INPUT.expect("StepFailed: the model never discards a step, the state cannot be reached");
             to_step_complete(&f);
-            assert_eq!(f.set_real(&[M::REAL_INPUT], &[M::DISCARDING_INPUT]), fmi2OK, "{}", f.last());
+            assert_eq!(f.set_real(&[M::REAL_INPUT], &[discarding]), fmi2OK, "{}", f.last());
             assert_eq!(f.step(0.01), fmi2Discard, "{}", f.last());
         }
         State::Terminated => {
@@ -272,11 +287,13 @@ pub fn call<M: Subject>(c: fmi2Component, name: &str, fx: &Fixtures<M>) -> Optio
     let mut i = [0];
     let mut s: fmi2String = null();
     let mut st = fmi2OK;
-    let (ni, pi) = match M::INTEGER.as_ref() {
+    // Locals that outlive the call (the pointers below point into them).
+    let (integer, boolean) = (M::integer(), M::boolean());
+    let (ni, pi) = match integer.as_ref() {
         Some(vr) => (1, vr as *const u32),
         None => (0, null()),
     };
-    let (nb, pb) = match M::BOOLEAN.as_ref() {
+    let (nb, pb) = match boolean.as_ref() {
         Some(vr) => (1, vr as *const u32),
         None => (0, null()),
     };
@@ -432,24 +449,49 @@ fn check_cell<M: Subject>(name: &str, column: Option<State>, expect: E, fx: &Fix
     }
 }
 
-/// Walk all of [`TABLE`] for `M` (the `Fatal` column on `Faulty<M>`);
-/// returns the number of cells checked.
-pub fn walk<M: Subject>() -> usize {
+/// What [`walk`] did: cells checked, and cells of unreachable columns (the
+/// `StepFailed` column of a model that never discards).
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub struct Walked {
+    pub checked: usize,
+    pub unreachable: usize,
+}
+
+/// Inputs and steps that a discarding model might discard; a model without
+/// [`Subject::DISCARDING_INPUT`] must complete every one of them.
+pub const NEVER_DISCARD_PROBES: [(f64, f64); 4] = [(1e12, 0.01), (-1e12, 0.01), (0.5, 1e300), (1e12, 1e9)];
+
+/// Walk all of [`TABLE`] for `M` (the `Fatal` column on `Faulty<M>`; the
+/// `StepFailed` column only if `M` can discard, otherwise
+/// [`NEVER_DISCARD_PROBES`] are checked to complete).
+pub fn walk<M: Subject>() -> Walked {
     quiet_injected_panics();
     let fx = Fixtures::<M>::new();
     let faulty_fx = Fixtures::<Faulty<M>>::new();
-    let mut cells = 0;
+    let mut walked = Walked { checked: 0, unreachable: 0 };
     for (name, row) in TABLE {
         for (column, expect) in COLUMNS.into_iter().zip(row) {
+            if column == Some(State::StepFailed) && M::DISCARDING_INPUT.is_none() {
+                walked.unreachable += 1;
+                continue;
+            }
             if column == Some(State::Fatal) {
                 check_cell::<Faulty<M>>(name, column, expect, &faulty_fx);
             } else {
                 check_cell::<M>(name, column, expect, &fx);
             }
-            cells += 1;
+            walked.checked += 1;
         }
     }
-    cells
+    if M::DISCARDING_INPUT.is_none() {
+        for (input, h) in NEVER_DISCARD_PROBES {
+            let f = in_state::<M>(State::StepComplete);
+            assert_eq!(f.set_real(&[M::REAL_INPUT], &[input]), fmi2OK, "{}", f.last());
+            assert_eq!(f.step(h), fmi2OK, "input {input}, step {h}: a model without DISCARDING_INPUT must not discard: {}", f.last());
+            assert_eq!(f.state(), State::StepComplete);
+        }
+    }
+    walked
 }
 
 /// The injected panics are expected: keep them off stderr (other panics print).

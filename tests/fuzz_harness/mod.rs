@@ -1,5 +1,8 @@
-//! The API fuzz harness: one sequence of FMI calls on the real [`RobotFmu`],
-//! decoded from a byte string, with random and corrupted arguments.
+//! The API fuzz harness: one sequence of FMI calls on a real model (the robot
+//! [`RobotFmu`] or the controller [`ControllerFmu`]), decoded from a byte
+//! string, with random and corrupted arguments. Generic over the model; what
+//! is the model's own is in its [`Fuzzed`] adapter (the inputs of the normal
+//! run after a reset).
 //!
 //! Used by `tests/fuzz_api.rs` (seeded random byte strings: a short run in the
 //! test command, a long one with `FUZZ_ITERATIONS`) and by the cargo-fuzz
@@ -29,12 +32,45 @@ use fanuc_am100ib::fmi2::api;
 use fanuc_am100ib::fmi2::state_machine::State;
 use fanuc_am100ib::fmi2::types::*;
 use fanuc_am100ib::fmi2::{guid, FmuModel};
+use fanuc_am100ib::controller_fmu::ControllerFmu;
 use fanuc_am100ib::fmu::RobotFmu;
 use fmi2Status::*;
 
 use crate::fmi_host::{callbacks, Inst, Log};
 
-type R = RobotFmu;
+/// What the harness needs to know about a model.
+pub trait Fuzzed: FmuModel + 'static {
+    /// Real inputs and values of the normal run (after every sequence, each
+    /// instance is reset and must then run like a fresh one).
+    const RUN_INPUTS: &'static [(u32, f64)];
+}
+
+impl Fuzzed for RobotFmu {
+    // drive[1..6].torque
+    const RUN_INPUTS: &'static [(u32, f64)] = &[(101, 1.0), (102, -2.0), (103, 3.0), (104, -1.0), (105, 0.5), (106, -0.2)];
+}
+
+impl Fuzzed for ControllerFmu {
+    // joint[1..6].angle, joint[1].speed, joint[3].speed (measured)
+    const RUN_INPUTS: &'static [(u32, f64)] =
+        &[(201, 0.1), (202, -0.2), (203, 0.3), (204, -0.1), (205, 0.05), (206, -0.02), (211, 0.5), (213, -0.4)];
+}
+
+/// A value computed once per model type `M` (a `static` in a generic function
+/// would be one for all models).
+fn per_model<M: 'static, T: Send + Sync + 'static>(init: impl FnOnce() -> T) -> &'static T {
+    use std::any::{Any, TypeId};
+    use std::collections::HashMap;
+    use std::sync::Mutex;
+    static CACHE: OnceLock<Mutex<HashMap<(TypeId, TypeId), &'static (dyn Any + Send + Sync)>>> = OnceLock::new();
+    let key = (TypeId::of::<M>(), TypeId::of::<T>());
+    let cache = CACHE.get_or_init(Default::default);
+    if let Some(v) = cache.lock().unwrap().get(&key) {
+        return v.downcast_ref().unwrap();
+    }
+    let v: &'static (dyn Any + Send + Sync) = Box::leak(Box::new(init()));
+    cache.lock().unwrap().entry(key).or_insert(v).downcast_ref().unwrap()
+}
 
 /// The input, read byte by byte (zeros once exhausted).
 pub struct Bytes<'a> {
@@ -119,20 +155,24 @@ const URIS: &[&[u8]] = &[
 const CATEGORIES: &[&[u8]] = &[b"logAll", b"logCalls", b"logStatusError", b"logStatusWarning", b"logBogus", b"", b"\xff\xfe"];
 
 /// Every value reference of the model, as the fuzzer's "known" ones.
-fn known_vrs() -> &'static [u32] {
-    static VRS: OnceLock<Vec<u32>> = OnceLock::new();
-    VRS.get_or_init(|| R::variables().iter().map(|v| v.value_reference).collect())
+fn known_vrs<M: Fuzzed>() -> &'static [u32] {
+    &per_model::<M, Known>(|| Known(M::variables().iter().map(|v| v.value_reference).collect())).0
 }
 
+/// The cached per-model values, each its own type (the key of [`per_model`]).
+struct Known(Vec<u32>);
+struct Reals(Vec<u32>);
+struct Reference(Vec<u64>);
+
 /// `n` value references: known, unknown or duplicated.
-fn vrs(b: &mut Bytes, n: usize) -> Vec<u32> {
+fn vrs<M: Fuzzed>(b: &mut Bytes, n: usize) -> Vec<u32> {
     let mut out: Vec<u32> = Vec::with_capacity(n);
     for _ in 0..n {
         let vr = match b.u8() % 8 {
             0 => b.u32(),
             1 if !out.is_empty() => out[b.below(out.len())],
             2 => b.pick(&[u32::MAX, 99, 107, 2002, 1000 + 9999]),
-            _ => b.pick(known_vrs()),
+            _ => b.pick(known_vrs::<M>()),
         };
         out.push(vr);
     }
@@ -175,7 +215,7 @@ const INSTANCES: usize = 3;
 const STATES_POOL: usize = 4;
 const MAX_CALLS: usize = 200;
 
-struct Run {
+struct Run<M> {
     slots: [Option<Slot>; INSTANCES],
     states: [fmi2FMUstate; STATES_POOL],
     /// Foreign memory posing as an FMU state (readable, never freed by the FMU).
@@ -184,19 +224,21 @@ struct Run {
     stats: Stats,
     /// The calls so far, for the failure message.
     trace: Vec<String>,
+    model: std::marker::PhantomData<M>,
 }
 
 /// Run one sequence decoded from `data`; panics (with the call trace) if an
 /// invariant fails.
-pub fn run_sequence(data: &[u8]) -> Stats {
+pub fn run_sequence<M: Fuzzed>(data: &[u8]) -> Stats {
     let mut b = Bytes::new(data);
-    let mut run = Run {
+    let mut run = Run::<M> {
         slots: Default::default(),
         states: [null_mut(); STATES_POOL],
         garbage: Box::new([0x5a5a_5a5a_5a5a_5a5a_5a5a_5a5a_5a5a_5a5a; 4]),
         serialized: Vec::new(),
         stats: Stats { sequences: 1, ..Stats::default() },
         trace: Vec::new(),
+        model: std::marker::PhantomData,
     };
     while !b.done() && run.trace.len() < MAX_CALLS {
         run.one_call(&mut b);
@@ -205,7 +247,7 @@ pub fn run_sequence(data: &[u8]) -> Stats {
     run.stats
 }
 
-impl Run {
+impl<M: Fuzzed> Run<M> {
     fn fail(&self, what: &str) -> ! {
         panic!("fuzz invariant broken: {what}\ncalls:\n  {}", self.trace.join("\n  "));
     }
@@ -225,7 +267,7 @@ impl Run {
             }
             return;
         };
-        let state = unsafe { api::state_of::<R>(slot.c) }.unwrap();
+        let state = unsafe { api::state_of::<M>(slot.c) }.unwrap();
         if state == State::Fatal {
             self.fail(&format!("{name}: the instance became Fatal: {:?}", slot.log.last()));
         }
@@ -267,56 +309,56 @@ impl Run {
         if k.is_none() && !b.one_in(4) {
             return;
         }
-        let t = if c.is_null() { 0.0 } else { unsafe { api::model_of::<R>(c).unwrap().time() } };
+        let t = if c.is_null() { 0.0 } else { unsafe { api::model_of::<M>(c).unwrap().time() } };
         let (name, status): (String, fmi2Status) = unsafe {
             match op {
                 1 => {
                     if let Some(k) = k {
                         self.trace.push(format!("fmi2FreeInstance(#{k})"));
-                        api::free_instance::<R>(c);
+                        api::free_instance::<M>(c);
                         self.slots[k] = None;
                     }
                     return;
                 }
                 2 => {
                     let (start, stop, defined) = (real(b), real(b), b.u8() as i32 % 3);
-                    (format!("fmi2SetupExperiment(start={start}, stop={stop}, defined={defined})"), api::setup_experiment::<R>(c, b.u8() as i32, real(b), start, defined, stop))
+                    (format!("fmi2SetupExperiment(start={start}, stop={stop}, defined={defined})"), api::setup_experiment::<M>(c, b.u8() as i32, real(b), start, defined, stop))
                 }
-                3 => ("fmi2EnterInitializationMode".into(), api::enter_initialization_mode::<R>(c)),
-                4 => ("fmi2ExitInitializationMode".into(), api::exit_initialization_mode::<R>(c)),
-                5 => ("fmi2Terminate".into(), api::terminate::<R>(c)),
-                6 => ("fmi2Reset".into(), api::reset::<R>(c)),
+                3 => ("fmi2EnterInitializationMode".into(), api::enter_initialization_mode::<M>(c)),
+                4 => ("fmi2ExitInitializationMode".into(), api::exit_initialization_mode::<M>(c)),
+                5 => ("fmi2Terminate".into(), api::terminate::<M>(c)),
+                6 => ("fmi2Reset".into(), api::reset::<M>(c)),
                 7 | 8 | 9 => self.values(b, c),
                 10 | 11 => {
                     let time = if b.one_in(4) { real(b) } else { t };
                     let h = b.pick(&STEPS);
-                    (format!("fmi2DoStep(t={time}, h={h})"), api::do_step::<R>(c, time, h, b.u8() as i32))
+                    (format!("fmi2DoStep(t={time}, h={h})"), api::do_step::<M>(c, time, h, b.u8() as i32))
                 }
                 12 => {
                     let i = b.below(STATES_POOL);
                     let st = if b.one_in(8) {
-                        api::get_fmu_state::<R>(c, null_mut())
+                        api::get_fmu_state::<M>(c, null_mut())
                     } else if b.one_in(8) {
                         let mut g = self.garbage.as_mut_ptr() as fmi2FMUstate;
-                        api::get_fmu_state::<R>(c, &mut g)
+                        api::get_fmu_state::<M>(c, &mut g)
                     } else {
-                        api::get_fmu_state::<R>(c, &mut self.states[i])
+                        api::get_fmu_state::<M>(c, &mut self.states[i])
                     };
                     (format!("fmi2GetFMUstate(slot {i})"), st)
                 }
                 13 => {
                     let s = self.state_ptr(b);
-                    (format!("fmi2SetFMUstate({s:?})"), api::set_fmu_state::<R>(c, s))
+                    (format!("fmi2SetFMUstate({s:?})"), api::set_fmu_state::<M>(c, s))
                 }
                 14 => {
                     let i = b.below(STATES_POOL);
                     let st = match b.u8() % 8 {
-                        0 => api::free_fmu_state::<R>(c, null_mut()),
+                        0 => api::free_fmu_state::<M>(c, null_mut()),
                         1 => {
                             let mut g = self.garbage.as_mut_ptr() as fmi2FMUstate;
-                            api::free_fmu_state::<R>(c, &mut g)
+                            api::free_fmu_state::<M>(c, &mut g)
                         }
-                        _ => api::free_fmu_state::<R>(c, &mut self.states[i]),
+                        _ => api::free_fmu_state::<M>(c, &mut self.states[i]),
                     };
                     (format!("fmi2FreeFMUstate(slot {i})"), st)
                 }
@@ -325,10 +367,10 @@ impl Run {
                 17 => self.status(b, c),
                 18 => self.debug_logging(b, c),
                 _ => match b.u8() % 4 {
-                    0 => ("fmi2CancelStep".into(), api::cancel_step::<R>(c)),
-                    1 => ("fmi2GetDirectionalDerivative".into(), api::get_directional_derivative::<R>(c, null(), 3, null(), 2, null(), null_mut())),
-                    2 => ("fmi2SetRealInputDerivatives".into(), api::set_real_input_derivatives::<R>(c, null(), 5, null(), null())),
-                    _ => ("fmi2GetRealOutputDerivatives".into(), api::get_real_output_derivatives::<R>(c, null(), 5, null(), null_mut())),
+                    0 => ("fmi2CancelStep".into(), api::cancel_step::<M>(c)),
+                    1 => ("fmi2GetDirectionalDerivative".into(), api::get_directional_derivative::<M>(c, null(), 3, null(), 2, null(), null_mut())),
+                    2 => ("fmi2SetRealInputDerivatives".into(), api::set_real_input_derivatives::<M>(c, null(), 5, null(), null())),
+                    _ => ("fmi2GetRealOutputDerivatives".into(), api::get_real_output_derivatives::<M>(c, null(), 5, null(), null_mut())),
                 },
             }
         };
@@ -342,7 +384,7 @@ impl Run {
             return;
         }
         let name = c_string(b, NAMES);
-        let ours = guid::<R>();
+        let ours = guid::<M>();
         let mut corrupt = ours.clone().into_bytes();
         let at = b.below(corrupt.len());
         corrupt[at] = if corrupt[at] == b'0' { b'1' } else { b'0' };
@@ -364,7 +406,7 @@ impl Run {
         };
         let logging_on = b.u8() as i32 % 3;
         let c = unsafe {
-            api::instantiate::<R>(
+            api::instantiate::<M>(
                 name.as_ref().map_or(null(), |s| s.as_ptr()),
                 fmu_type,
                 g.as_ref().map_or(null(), |s| s.as_ptr()),
@@ -396,7 +438,7 @@ impl Run {
 
     unsafe fn values(&mut self, b: &mut Bytes, c: fmi2Component) -> (String, fmi2Status) {
         let len = b.below(9);
-        let vr = vrs(b, len);
+        let vr = vrs::<M>(b, len);
         let nvr = if b.one_in(3) { b.below(len + 1) } else { len };
         let vp = if b.one_in(10) { null() } else { vr.as_ptr() };
         let null_value = b.one_in(10);
@@ -406,30 +448,30 @@ impl Run {
         let status = match (set, kind) {
             (true, 0) => {
                 let v: Vec<f64> = (0..len).map(|_| real(b)).collect();
-                api::set_real::<R>(c, vp, nvr, if null_value { null() } else { v.as_ptr() })
+                api::set_real::<M>(c, vp, nvr, if null_value { null() } else { v.as_ptr() })
             }
             (false, 0) => {
                 let mut v = vec![0.0; len];
-                api::get_real::<R>(c, vp, nvr, if null_value { null_mut() } else { v.as_mut_ptr() })
+                api::get_real::<M>(c, vp, nvr, if null_value { null_mut() } else { v.as_mut_ptr() })
             }
             (true, 1) | (true, 2) => {
                 let v: Vec<i32> = (0..len).map(|_| b.pick(&[0, 1, 2, -1, i32::MIN, i32::MAX])).collect();
                 let p = if null_value { null() } else { v.as_ptr() };
-                if kind == 1 { api::set_integer::<R>(c, vp, nvr, p) } else { api::set_boolean::<R>(c, vp, nvr, p) }
+                if kind == 1 { api::set_integer::<M>(c, vp, nvr, p) } else { api::set_boolean::<M>(c, vp, nvr, p) }
             }
             (false, 1) | (false, 2) => {
                 let mut v = vec![0; len];
                 let p = if null_value { null_mut() } else { v.as_mut_ptr() };
-                if kind == 1 { api::get_integer::<R>(c, vp, nvr, p) } else { api::get_boolean::<R>(c, vp, nvr, p) }
+                if kind == 1 { api::get_integer::<M>(c, vp, nvr, p) } else { api::get_boolean::<M>(c, vp, nvr, p) }
             }
             (true, _) => {
                 let owned: Vec<Option<CString>> = (0..len).map(|_| c_string(b, NAMES)).collect();
                 let v: Vec<fmi2String> = owned.iter().map(|s| s.as_ref().map_or(null(), |s| s.as_ptr())).collect();
-                api::set_string::<R>(c, vp, nvr, if null_value { null() } else { v.as_ptr() })
+                api::set_string::<M>(c, vp, nvr, if null_value { null() } else { v.as_ptr() })
             }
             (false, _) => {
                 let mut v: Vec<fmi2String> = vec![null(); len];
-                api::get_string::<R>(c, vp, nvr, if null_value { null_mut() } else { v.as_mut_ptr() })
+                api::get_string::<M>(c, vp, nvr, if null_value { null_mut() } else { v.as_mut_ptr() })
             }
         };
         (name, status)
@@ -439,9 +481,9 @@ impl Run {
         let s = self.state_ptr(b);
         let mut n = 0usize;
         let size_status = if b.one_in(8) {
-            api::serialized_fmu_state_size::<R>(c, s, null_mut())
+            api::serialized_fmu_state_size::<M>(c, s, null_mut())
         } else {
-            api::serialized_fmu_state_size::<R>(c, s, &mut n)
+            api::serialized_fmu_state_size::<M>(c, s, &mut n)
         };
         if size_status != fmi2OK || b.one_in(4) {
             return (format!("fmi2SerializedFMUstateSize({s:?})"), size_status);
@@ -458,7 +500,7 @@ impl Run {
         };
         let mut buf = vec![0u8; size.max(n)];
         let p = if b.one_in(8) { null_mut() } else { buf.as_mut_ptr() as *mut c_char };
-        let st = api::serialize_fmu_state::<R>(c, s, p, size);
+        let st = api::serialize_fmu_state::<M>(c, s, p, size);
         if st == fmi2OK {
             self.serialized = buf;
         }
@@ -483,12 +525,12 @@ impl Run {
         let src = if b.one_in(10) { null() } else { bytes.as_ptr() as *const c_char };
         let i = b.below(STATES_POOL);
         let st = match b.u8() % 8 {
-            0 => api::de_serialize_fmu_state::<R>(c, src, size, null_mut()),
+            0 => api::de_serialize_fmu_state::<M>(c, src, size, null_mut()),
             1 => {
                 let mut g = self.garbage.as_mut_ptr() as fmi2FMUstate;
-                api::de_serialize_fmu_state::<R>(c, src, size, &mut g)
+                api::de_serialize_fmu_state::<M>(c, src, size, &mut g)
             }
-            _ => api::de_serialize_fmu_state::<R>(c, src, size, &mut self.states[i]),
+            _ => api::de_serialize_fmu_state::<M>(c, src, size, &mut self.states[i]),
         };
         (format!("fmi2DeSerializeFMUstate(corruption {how}, size={size} of {}, slot {i})", bytes.len()), st)
     }
@@ -502,16 +544,16 @@ impl Run {
         let mut s: fmi2String = null();
         let which = b.u8() % 5;
         let status = match (which, null_value) {
-            (0, false) => api::get_status::<R>(c, kind, &mut st),
-            (0, true) => api::get_status::<R>(c, kind, null_mut()),
-            (1, false) => api::get_real_status::<R>(c, kind, &mut r),
-            (1, true) => api::get_real_status::<R>(c, kind, null_mut()),
-            (2, false) => api::get_integer_status::<R>(c, kind, &mut i),
-            (2, true) => api::get_integer_status::<R>(c, kind, null_mut()),
-            (3, false) => api::get_boolean_status::<R>(c, kind, &mut i),
-            (3, true) => api::get_boolean_status::<R>(c, kind, null_mut()),
-            (_, false) => api::get_string_status::<R>(c, kind, &mut s),
-            (_, true) => api::get_string_status::<R>(c, kind, null_mut()),
+            (0, false) => api::get_status::<M>(c, kind, &mut st),
+            (0, true) => api::get_status::<M>(c, kind, null_mut()),
+            (1, false) => api::get_real_status::<M>(c, kind, &mut r),
+            (1, true) => api::get_real_status::<M>(c, kind, null_mut()),
+            (2, false) => api::get_integer_status::<M>(c, kind, &mut i),
+            (2, true) => api::get_integer_status::<M>(c, kind, null_mut()),
+            (3, false) => api::get_boolean_status::<M>(c, kind, &mut i),
+            (3, true) => api::get_boolean_status::<M>(c, kind, null_mut()),
+            (_, false) => api::get_string_status::<M>(c, kind, &mut s),
+            (_, true) => api::get_string_status::<M>(c, kind, null_mut()),
         };
         (format!("fmi2Get{}Status(kind={kind}, value NULL={null_value})", ["", "Real", "Integer", "Boolean", "String"][which as usize]), status)
     }
@@ -523,27 +565,27 @@ impl Run {
         let n = if b.one_in(3) { b.below(len + 1) } else { len };
         let p = if b.one_in(8) { null() } else { ptrs.as_ptr() };
         let on = b.u8() as i32 % 3;
-        (format!("fmi2SetDebugLogging(on={on}, n={n}, {owned:?})"), api::set_debug_logging::<R>(c, on, n, p))
+        (format!("fmi2SetDebugLogging(on={on}, n={n}, {owned:?})"), api::set_debug_logging::<M>(c, on, n, p))
     }
 
     /// Every instance resets and then runs like a fresh one; everything is freed.
     fn finish(&mut self) {
         for k in 0..INSTANCES {
             let Some(slot) = self.slots[k].take() else { continue };
-            let status = unsafe { api::reset::<R>(slot.c) };
+            let status = unsafe { api::reset::<M>(slot.c) };
             if status != fmi2OK {
                 self.fail(&format!("fmi2Reset of #{k} returned {status:?}: {:?}", slot.log.last()));
             }
-            let got = normal_run(slot.c);
-            if &got != reference() {
+            let got = normal_run::<M>(slot.c);
+            if &got != reference::<M>() {
                 self.fail(&format!("after fmi2Reset, #{k} does not run like a fresh instance"));
             }
             self.stats.resets_checked += 1;
-            unsafe { api::free_instance::<R>(slot.c) };
+            unsafe { api::free_instance::<M>(slot.c) };
         }
         // States outlive instances; any instance of the FMU frees them.
         if self.states.iter().any(|s| !s.is_null()) {
-            let helper = Inst::<R>::new("freer");
+            let helper = Inst::<M>::new("freer");
             for s in self.states.iter_mut() {
                 if helper.free_state(s) != fmi2OK || !s.is_null() {
                     self.fail(&format!("fmi2FreeFMUstate of a pooled state failed: {}", helper.last()));
@@ -553,25 +595,23 @@ impl Run {
     }
 }
 
-const RUN_INPUTS: [(u32, f64); 6] = [(101, 1.0), (102, -2.0), (103, 3.0), (104, -1.0), (105, 0.5), (106, -0.2)];
-
 /// A normal run from Instantiated: setup, init, inputs, 10 steps; every Real as bits.
-fn normal_run(c: fmi2Component) -> Vec<u64> {
-    static VRS: OnceLock<Vec<u32>> = OnceLock::new();
-    let vrs = VRS.get_or_init(|| {
-        R::variables().iter().filter(|v| v.var_type == fanuc_am100ib::variables::VarType::Real).map(|v| v.value_reference).collect()
-    });
+fn normal_run<M: Fuzzed>(c: fmi2Component) -> Vec<u64> {
+    let vrs = &per_model::<M, Reals>(|| {
+        Reals(M::variables().iter().filter(|v| v.var_type == fanuc_am100ib::variables::VarType::Real).map(|v| v.value_reference).collect())
+    })
+    .0;
     let mut out = Vec::new();
     let mut values = vec![0.0; vrs.len()];
     unsafe {
-        assert_eq!(api::setup_experiment::<R>(c, 0, 0.0, 0.0, 0, 0.0), fmi2OK);
-        assert_eq!(api::enter_initialization_mode::<R>(c), fmi2OK);
-        assert_eq!(api::exit_initialization_mode::<R>(c), fmi2OK);
-        let (vr, v): (Vec<u32>, Vec<f64>) = RUN_INPUTS.iter().copied().unzip();
-        assert_eq!(api::set_real::<R>(c, vr.as_ptr(), vr.len(), v.as_ptr()), fmi2OK);
+        assert_eq!(api::setup_experiment::<M>(c, 0, 0.0, 0.0, 0, 0.0), fmi2OK);
+        assert_eq!(api::enter_initialization_mode::<M>(c), fmi2OK);
+        assert_eq!(api::exit_initialization_mode::<M>(c), fmi2OK);
+        let (vr, v): (Vec<u32>, Vec<f64>) = M::RUN_INPUTS.iter().copied().unzip();
+        assert_eq!(api::set_real::<M>(c, vr.as_ptr(), vr.len(), v.as_ptr()), fmi2OK);
         for k in 0..10 {
-            assert_eq!(api::do_step::<R>(c, k as f64 * 0.01, 0.01, 1), fmi2OK);
-            assert_eq!(api::get_real::<R>(c, vrs.as_ptr(), vrs.len(), values.as_mut_ptr()), fmi2OK);
+            assert_eq!(api::do_step::<M>(c, k as f64 * 0.01, 0.01, 1), fmi2OK);
+            assert_eq!(api::get_real::<M>(c, vrs.as_ptr(), vrs.len(), values.as_mut_ptr()), fmi2OK);
             out.extend(values.iter().map(|x| x.to_bits()));
         }
     }
@@ -579,9 +619,8 @@ fn normal_run(c: fmi2Component) -> Vec<u64> {
 }
 
 /// [`normal_run`] of a fresh instance.
-fn reference() -> &'static Vec<u64> {
-    static REF: OnceLock<Vec<u64>> = OnceLock::new();
-    REF.get_or_init(|| normal_run(Inst::<R>::new("reference").c))
+fn reference<M: Fuzzed>() -> &'static Vec<u64> {
+    &per_model::<M, Reference>(|| Reference(normal_run::<M>(Inst::<M>::new("reference").c))).0
 }
 
 /// Deterministic pseudo-random bytes (splitmix64) for sequence `index` of `seed`.

@@ -1,0 +1,50 @@
+//! Misuse of the controller FMU ([`ControllerFmu`]) through its C API: the
+//! conformance matrix of `tests/conformance/` (every function in every state,
+//! with status, message and the state afterwards), the same table and walker as
+//! for the robot (`tests/robot_reliability.rs`); only the adapter below is the
+//! controller's. The controller is static and never discards a step, so its
+//! `StepFailed` column cannot be reached: the walker counts it as unreachable
+//! and checks instead that the inputs and steps a discarding model would
+//! discard complete.
+//!
+//! The seeded API fuzz run of the controller is in `tests/fuzz_api.rs`, its
+//! memory check in `examples/lifecycle.rs` (`build/memcheck`).
+#![cfg(not(all(target_arch = "aarch64", target_vendor = "apple")))]
+
+mod conformance;
+mod fmi_host;
+
+use conformance::Subject;
+use fanuc_am100ib::controller_fmu::ControllerFmu;
+use fanuc_am100ib::fmi2::FmuModel;
+
+impl Subject for ControllerFmu {
+    const REAL_INPUT: u32 = 202; // joint[2].angle (measured)
+    const DISCARDING_INPUT: Option<f64> = None; // static: every step completes
+    const REAL: u32 = 101; // drive[1].torque
+    fn integer() -> Option<u32> {
+        Some(vr("trajectory.experiment"))
+    }
+    fn boolean() -> Option<u32> {
+        None
+    }
+}
+
+fn vr(name: &str) -> u32 {
+    ControllerFmu::variables().into_iter().find(|v| v.name == name).unwrap_or_else(|| panic!("no {name}")).value_reference
+}
+
+#[test]
+fn the_subject_value_references_are_the_named_variables() {
+    let name = |vr: u32| ControllerFmu::variables().into_iter().find(|v| v.value_reference == vr).unwrap().name;
+    assert_eq!(name(ControllerFmu::REAL_INPUT), "joint[2].angle");
+    assert_eq!(name(ControllerFmu::REAL), "drive[1].torque");
+    assert_eq!(name(ControllerFmu::integer().unwrap()), "trajectory.experiment");
+}
+
+#[test]
+fn every_function_in_every_reachable_state_for_the_controller() {
+    let walked = conformance::walk::<ControllerFmu>();
+    // 34 x 8 cells; the StepFailed column (34 cells) cannot be reached.
+    assert_eq!(walked, conformance::Walked { checked: 34 * 7, unreachable: 34 });
+}

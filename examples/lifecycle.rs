@@ -110,112 +110,112 @@ pub fn ok(status: fmi2Status, what: &str) {
 }
 
 /// The cycle for one model, in module `$module` beside that model's `fmi2*`
-/// functions (`$functions!` defines them there).
+/// functions (the item `$functions` defines them there).
 macro_rules! lifecycle {
     ($module:ident, $model:ty, $functions:item) => {
         mod $module {
-        use super::*;
-        use fanuc_am100ib::fmi2::guid;
+            use super::*;
+            use fanuc_am100ib::fmi2::guid;
 
-        type M = $model;
-        $functions
+            type M = $model;
+            $functions
 
-        unsafe fn instantiate(name: &CStr, functions: &fmi2CallbackFunctions, logging_on: bool) -> fmi2Component {
-            let g = std::ffi::CString::new(guid::<M>()).unwrap();
-            let c = fmi2Instantiate(
-                name.as_ptr(),
-                fmi2CoSimulation,
-                g.as_ptr(),
-                c"file:///tmp/lifecycle%20test/resources".as_ptr(),
-                functions,
-                fmi2False,
-                logging_on as fmi2Boolean,
-            );
-            assert!(!c.is_null());
-            c
-        }
-
-        unsafe fn initialize(c: fmi2Component) {
-            ok(fmi2SetupExperiment(c, fmi2False, 0.0, 0.0, fmi2False, 0.0), "setup");
-            ok(fmi2EnterInitializationMode(c), "enter");
-            ok(fmi2ExitInitializationMode(c), "exit");
-        }
-
-        /// `n` steps of 0.01 s from `t` with inputs set before each; the last outputs.
-        unsafe fn run(c: fmi2Component, t: &mut f64, n: usize, io: &Io) -> Vec<f64> {
-            let (inputs, reals) = (&io.inputs, &io.reals);
-            let mut out = vec![0.0; reals.len()];
-            for k in 0..n {
-                let u: Vec<f64> = (0..inputs.len()).map(|i| ((k + i) as f64 * 0.1).sin()).collect();
-                ok(fmi2SetReal(c, inputs.as_ptr(), inputs.len(), u.as_ptr()), "set inputs");
-                ok(fmi2DoStep(c, *t, 0.01, fmi2True), "step");
-                *t += 0.01;
-                ok(fmi2GetReal(c, reals.as_ptr(), reals.len(), out.as_mut_ptr()), "get reals");
+            unsafe fn instantiate(name: &CStr, functions: &fmi2CallbackFunctions, logging_on: bool) -> fmi2Component {
+                let g = std::ffi::CString::new(guid::<M>()).unwrap();
+                let c = fmi2Instantiate(
+                    name.as_ptr(),
+                    fmi2CoSimulation,
+                    g.as_ptr(),
+                    c"file:///tmp/lifecycle%20test/resources".as_ptr(),
+                    functions,
+                    fmi2False,
+                    logging_on as fmi2Boolean,
+                );
+                assert!(!c.is_null());
+                c
             }
-            out
-        }
 
-        unsafe fn serialize(c: fmi2Component, s: fmi2FMUstate) -> Vec<c_char> {
-            let mut n = 0;
-            ok(fmi2SerializedFMUstateSize(c, s, &mut n), "size");
-            let mut buf = vec![0 as c_char; n];
-            ok(fmi2SerializeFMUstate(c, s, buf.as_mut_ptr(), n), "serialize");
-            buf
-        }
-
-        pub unsafe fn cycle(functions: &fmi2CallbackFunctions, io: &Io, k: usize) {
-            let a = instantiate(c"lifecycle a", functions, k % 2 == 0);
-            ok(fmi2SetDebugLogging(a, fmi2True, 1, [c"logStatusError".as_ptr()].as_ptr()), "debug logging");
-            for &(name, value) in M::START_REALS {
-                ok(fmi2SetReal(a, &super::vr::<M>(name), 1, &value), name);
+            unsafe fn initialize(c: fmi2Component) {
+                ok(fmi2SetupExperiment(c, fmi2False, 0.0, 0.0, fmi2False, 0.0), "setup");
+                ok(fmi2EnterInitializationMode(c), "enter");
+                ok(fmi2ExitInitializationMode(c), "exit");
             }
-            for &(name, value) in M::START_INTEGERS {
-                ok(fmi2SetInteger(a, &super::vr::<M>(name), 1, &value), name);
+
+            /// `n` steps of 0.01 s from `t` with inputs set before each; the last outputs.
+            unsafe fn run(c: fmi2Component, t: &mut f64, n: usize, io: &Io) -> Vec<f64> {
+                let (inputs, reals) = (&io.inputs, &io.reals);
+                let mut out = vec![0.0; reals.len()];
+                for k in 0..n {
+                    let u: Vec<f64> = (0..inputs.len()).map(|i| ((k + i) as f64 * 0.1).sin()).collect();
+                    ok(fmi2SetReal(c, inputs.as_ptr(), inputs.len(), u.as_ptr()), "set inputs");
+                    ok(fmi2DoStep(c, *t, 0.01, fmi2True), "step");
+                    *t += 0.01;
+                    ok(fmi2GetReal(c, reals.as_ptr(), reals.len(), out.as_mut_ptr()), "get reals");
+                }
+                out
             }
-            for &name in M::START_BOOLEANS {
-                ok(fmi2SetBoolean(a, &super::vr::<M>(name), 1, &fmi2True), name);
+
+            unsafe fn serialize(c: fmi2Component, s: fmi2FMUstate) -> Vec<c_char> {
+                let mut n = 0;
+                ok(fmi2SerializedFMUstateSize(c, s, &mut n), "size");
+                let mut buf = vec![0 as c_char; n];
+                ok(fmi2SerializeFMUstate(c, s, buf.as_mut_ptr(), n), "serialize");
+                buf
             }
-            initialize(a);
-            let mut t = 0.0;
-            run(a, &mut t, 20, io);
 
-            // FMU state: get, serialize, deserialize, set; into a second instance too.
-            let mut s = null_mut();
-            ok(fmi2GetFMUstate(a, &mut s), "get state");
-            let bytes = serialize(a, s);
-            let t_saved = t;
-            let after = run(a, &mut t, 10, io);
-            ok(fmi2GetFMUstate(a, &mut s), "get state into the existing one");
-            ok(fmi2SetFMUstate(a, s), "set state");
-            let b = instantiate(c"lifecycle b", functions, false);
-            let mut sb = null_mut();
-            ok(fmi2DeSerializeFMUstate(b, bytes.as_ptr(), bytes.len(), &mut sb), "deserialize");
-            ok(fmi2DeSerializeFMUstate(b, bytes.as_ptr(), bytes.len(), &mut sb), "deserialize into the existing one");
-            ok(fmi2SetFMUstate(b, sb), "set deserialized state");
-            let mut tb = t_saved;
-            assert_eq!(run(b, &mut tb, 10, io), after, "the restored instance continues identically");
+            pub unsafe fn cycle(functions: &fmi2CallbackFunctions, io: &Io, k: usize) {
+                let a = instantiate(c"lifecycle a", functions, k % 2 == 0);
+                ok(fmi2SetDebugLogging(a, fmi2True, 1, [c"logStatusError".as_ptr()].as_ptr()), "debug logging");
+                for &(name, value) in M::START_REALS {
+                    ok(fmi2SetReal(a, &super::vr::<M>(name), 1, &value), name);
+                }
+                for &(name, value) in M::START_INTEGERS {
+                    ok(fmi2SetInteger(a, &super::vr::<M>(name), 1, &value), name);
+                }
+                for &name in M::START_BOOLEANS {
+                    ok(fmi2SetBoolean(a, &super::vr::<M>(name), 1, &fmi2True), name);
+                }
+                initialize(a);
+                let mut t = 0.0;
+                run(a, &mut t, 20, io);
 
-            // Refusals: a truncated state, an unknown variable, a huge step (discarded).
-            let mut bad = null_mut();
-            assert_eq!(fmi2DeSerializeFMUstate(b, bytes.as_ptr(), bytes.len() / 2, &mut bad), fmi2Error);
-            assert!(bad.is_null());
-            ok(fmi2SetFMUstate(b, sb), "restore after the error");
-            assert_eq!(fmi2GetReal(b, &99_999, 1, &mut 0.0), fmi2Error);
-            ok(fmi2SetFMUstate(b, sb), "restore after the error");
-            assert_eq!(fmi2DoStep(b, t_saved, 1e300, fmi2True), M::HUGE_STEP);
-            ok(fmi2FreeFMUstate(b, &mut sb), "free state b");
-            ok(fmi2Terminate(b), "terminate b");
-            fmi2FreeInstance(b);
+                // FMU state: get, serialize, deserialize, set; into a second instance too.
+                let mut s = null_mut();
+                ok(fmi2GetFMUstate(a, &mut s), "get state");
+                let bytes = serialize(a, s);
+                let t_saved = t;
+                let after = run(a, &mut t, 10, io);
+                ok(fmi2GetFMUstate(a, &mut s), "get state into the existing one");
+                ok(fmi2SetFMUstate(a, s), "set state");
+                let b = instantiate(c"lifecycle b", functions, false);
+                let mut sb = null_mut();
+                ok(fmi2DeSerializeFMUstate(b, bytes.as_ptr(), bytes.len(), &mut sb), "deserialize");
+                ok(fmi2DeSerializeFMUstate(b, bytes.as_ptr(), bytes.len(), &mut sb), "deserialize into the existing one");
+                ok(fmi2SetFMUstate(b, sb), "set deserialized state");
+                let mut tb = t_saved;
+                assert_eq!(run(b, &mut tb, 10, io), after, "the restored instance continues identically");
 
-            // Reset and a second run in the same instance.
-            ok(fmi2Reset(a), "reset");
-            initialize(a);
-            let mut t = 0.0;
-            run(a, &mut t, 20, io);
-            ok(fmi2FreeFMUstate(a, &mut s), "free state a");
-            ok(fmi2Terminate(a), "terminate a");
-            fmi2FreeInstance(a);
-        }
+                // Refusals: a truncated state, an unknown variable, a huge step (discarded).
+                let mut bad = null_mut();
+                assert_eq!(fmi2DeSerializeFMUstate(b, bytes.as_ptr(), bytes.len() / 2, &mut bad), fmi2Error);
+                assert!(bad.is_null());
+                ok(fmi2SetFMUstate(b, sb), "restore after the error");
+                assert_eq!(fmi2GetReal(b, &99_999, 1, &mut 0.0), fmi2Error);
+                ok(fmi2SetFMUstate(b, sb), "restore after the error");
+                assert_eq!(fmi2DoStep(b, t_saved, 1e300, fmi2True), M::HUGE_STEP);
+                ok(fmi2FreeFMUstate(b, &mut sb), "free state b");
+                ok(fmi2Terminate(b), "terminate b");
+                fmi2FreeInstance(b);
+
+                // Reset and a second run in the same instance.
+                ok(fmi2Reset(a), "reset");
+                initialize(a);
+                let mut t = 0.0;
+                run(a, &mut t, 20, io);
+                ok(fmi2FreeFMUstate(a, &mut s), "free state a");
+                ok(fmi2Terminate(a), "terminate a");
+                fmi2FreeInstance(a);
+            }
         }
     };
 }

@@ -5,8 +5,8 @@
 //! run after a reset).
 //!
 //! Used by `tests/fuzz_api.rs` (seeded random byte strings: a short run in the
-//! test command, a long one with `FUZZ_ITERATIONS`) and by the cargo-fuzz
-//! target `fuzz/fuzz_targets/fmi2_api.rs` (coverage-guided byte strings).
+//! test command, a long one with `FUZZ_ITERATIONS`). Taking its input as bytes, it is
+//! ready to be driven by a coverage-guided cargo-fuzz target, which does not exist yet.
 //!
 //! Arguments stay within what is memory-safe to pass (the standard makes
 //! anything else undefined behaviour): arrays are at least `nvr` long, so a

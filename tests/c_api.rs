@@ -18,7 +18,6 @@ mod fmi_host;
 
 use std::ffi::{c_char, CStr, CString};
 use std::ptr::{null, null_mut};
-use std::sync::Mutex;
 
 use fanuc_am100ib::fmi2::api;
 use fanuc_am100ib::fmi2::guid::guid_from_parts;
@@ -262,58 +261,7 @@ type D = Dummy;
 // ---------------------------------------------------------------------------
 // Test harness: one instance with its own message log.
 
-#[derive(Debug, Clone)]
-struct Msg {
-    instance: String,
-    status: fmi2Status,
-    category: String,
-    text: String,
-}
-
-#[derive(Default)]
-struct Log(Mutex<Vec<Msg>>);
-
-unsafe extern "C" fn test_logger(
-    env: fmi2ComponentEnvironment,
-    instance: fmi2String,
-    status: fmi2Status,
-    category: fmi2String,
-    format: fmi2String,
-    arg: *const c_char,
-) {
-    let s = |p: *const c_char| CStr::from_ptr(p).to_string_lossy().into_owned();
-    assert_eq!(s(format), "%s", "the layer must always log with the format %s");
-    let log = &*(env as *const Log);
-    log.0.lock().unwrap().push(Msg { instance: s(instance), status, category: s(category), text: s(arg) });
-}
-
-fn logger() -> fmi2CallbackLogger {
-    type Fixed = unsafe extern "C" fn(
-        fmi2ComponentEnvironment,
-        fmi2String,
-        fmi2Status,
-        fmi2String,
-        fmi2String,
-        *const c_char,
-    );
-    // SAFETY: see the module docs (one `char*` argument after the format).
-    Some(unsafe {
-        std::mem::transmute::<
-            Fixed,
-            unsafe extern "C" fn(fmi2ComponentEnvironment, fmi2String, fmi2Status, fmi2String, fmi2String, ...),
-        >(test_logger)
-    })
-}
-
-fn callbacks(log: &Log) -> fmi2CallbackFunctions {
-    fmi2CallbackFunctions {
-        logger: logger(),
-        allocateMemory: None,
-        freeMemory: None,
-        stepFinished: None,
-        componentEnvironment: log as *const Log as *mut _,
-    }
-}
+use fmi_host::{callbacks, Log, Msg};
 
 struct Fmu {
     c: fmi2Component,

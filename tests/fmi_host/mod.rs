@@ -20,6 +20,7 @@ use fanuc_am100ib::fmi2::{guid, FmuModel};
 
 #[derive(Debug, Clone)]
 pub struct Msg {
+    pub instance: String,
     pub status: fmi2Status,
     pub category: String,
     pub text: String,
@@ -42,7 +43,7 @@ impl Log {
 
 unsafe extern "C" fn test_logger(
     env: fmi2ComponentEnvironment,
-    _instance: fmi2String,
+    instance: fmi2String,
     status: fmi2Status,
     category: fmi2String,
     format: fmi2String,
@@ -56,7 +57,7 @@ unsafe extern "C" fn test_logger(
     if msgs.len() > 256 {
         msgs.remove(0);
     }
-    msgs.push(Msg { status, category: s(category), text: s(arg) });
+    msgs.push(Msg { instance: s(instance), status, category: s(category), text: s(arg) });
 }
 
 pub fn logger() -> fmi2CallbackLogger {

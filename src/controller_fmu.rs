@@ -175,10 +175,6 @@ impl ControllerFmu {
     fn unknown(vr: u32) -> ModelError {
         ModelError(format!("unknown value reference {vr}"))
     }
-
-    fn name_of(vr: u32) -> String {
-        Self::variables().into_iter().find(|v| v.value_reference == vr).map(|v| v.name).unwrap_or_else(|| format!("vr {vr}"))
-    }
 }
 
 impl FmuModel for ControllerFmu {
@@ -316,9 +312,9 @@ angles and speeds in, driving torque of each motor out.";
 
     fn set_real(&mut self, vr: u32, value: f64) -> Result<(), ModelError> {
         if !value.is_finite() {
-            return Err(ModelError(format!("{} = {value} refused: not finite; the previous value is kept", Self::name_of(vr))));
+            return Err(ModelError(format!("{} = {value} refused: not finite; the previous value is kept", Self::variable_name(vr))));
         }
-        let refuse = |rule: &str| Err(ModelError(format!("{} = {value} refused: must be {rule}; the previous value is kept", Self::name_of(vr))));
+        let refuse = |rule: &str| Err(ModelError(format!("{} = {value} refused: must be {rule}; the previous value is kept", Self::variable_name(vr))));
         let s = &mut self.settings;
         match vr {
             VR_OVERRIDE if !(value > 0.0 && value <= 1.0) => return refuse("in (0, 1]"),
@@ -328,7 +324,7 @@ angles and speeds in, driving torque of each motor out.";
             VR_DWELL_AFTER => s.dwell_after = value,
             VR_BANDWIDTH if value <= 0.0 => return refuse("> 0 Hz"),
             VR_BANDWIDTH => s.bandwidth = value,
-            VR_TIME | VR_DURATION => return Err(ModelError(format!("{} cannot be set", Self::name_of(vr)))),
+            VR_TIME | VR_DURATION => return Err(ModelError(format!("{} cannot be set", Self::variable_name(vr)))),
             _ => {
                 if let Some(i) = axis_of(vr, VR_JOINT_ANGLE) {
                     self.angle[i] = value;
@@ -339,7 +335,7 @@ angles and speeds in, driving torque of each motor out.";
                 } else if let Some(i) = axis_of(vr, VR_STOP) {
                     s.stop[i] = value;
                 } else if Self::variables().iter().any(|v| v.value_reference == vr) {
-                    return Err(ModelError(format!("{} is an output and cannot be set", Self::name_of(vr))));
+                    return Err(ModelError(format!("{} is an output and cannot be set", Self::variable_name(vr))));
                 } else {
                     return Err(Self::unknown(vr));
                 }

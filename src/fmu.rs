@@ -409,9 +409,8 @@ motors), TCP pose and energies out.";
     fn set_real(&mut self, vr: u32, value: f64) -> Result<(), ModelError> {
         let table = Arc::clone(&self.table);
         let var = Self::classify(vr, &table).ok_or_else(|| Self::unknown(vr))?;
-        let name_of = |vr: u32| Self::variables().into_iter().find(|v| v.value_reference == vr).map(|v| v.name).unwrap_or_else(|| format!("vr {vr}"));
         if !value.is_finite() {
-            return Err(ModelError(format!("{} = {value} refused: not finite; the previous value is kept", name_of(vr))));
+            return Err(ModelError(format!("{} = {value} refused: not finite; the previous value is kept", Self::variable_name(vr))));
         }
         match var {
             Var::Time => return Err(ModelError("time cannot be set".into())),
@@ -432,7 +431,7 @@ motors), TCP pose and energies out.";
                 } else if let Some(i) = axis_of(vr, VR_JOINT_SPEED) {
                     self.start_speed[i] = value;
                 } else {
-                    return Err(ModelError(format!("{} is an output and cannot be set", name_of(vr))));
+                    return Err(ModelError(format!("{} is an output and cannot be set", Self::variable_name(vr))));
                 }
             }
         }

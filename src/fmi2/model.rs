@@ -46,6 +46,16 @@ pub trait FmuModel: Sized + Clone + Send + 'static {
     /// The variable table, sorted by value reference.
     fn variables() -> Vec<Variable>;
 
+    /// The name of value reference `vr` for a message (`"vr N"` if the table has none).
+    /// It builds the whole table, so it is meant for refusals, not for hot paths.
+    fn variable_name(vr: u32) -> String {
+        Self::variables()
+            .into_iter()
+            .find(|v| v.value_reference == vr)
+            .map(|v| v.name)
+            .unwrap_or_else(|| format!("vr {vr}"))
+    }
+
     /// `(startTime, stopTime, stepSize)` of the DefaultExperiment.
     fn default_experiment() -> (f64, f64, f64);
 

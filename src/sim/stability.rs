@@ -37,21 +37,19 @@ pub fn stiffest_mode(system: &RobotSystem, start_angles: &Vec6) -> StiffestMode 
         let inertia = system.model.armature[i] + m[(i, i)];
         let d = &p.drives[i];
         let n2 = d.ratio * d.ratio;
-        let friction = n2 * (d.viscous + d.coulomb / d.coulomb_speed) / inertia;
-        let mut candidates = vec![(friction, "friction slope")];
+        let mut consider = |rate: f64, what: &'static str| {
+            if rate > stiffest.rate {
+                stiffest = StiffestMode { rate, joint: i, what };
+            }
+        };
+        consider(n2 * (d.viscous + d.coulomb / d.coulomb_speed) / inertia, "friction slope");
         if p.hard_stops {
             let lim = &p.limits[i];
             // Eigenvalues of I x'' + d x' + k x = 0: |lambda| = omega when underdamped,
             // omega (zeta + sqrt(zeta^2 - 1)) for the faster root when overdamped.
             let omega = (lim.stop_stiffness / inertia).sqrt();
             let zeta = lim.stop_damping / (2.0 * (lim.stop_stiffness * inertia).sqrt());
-            let rate = if zeta > 1.0 { omega * (zeta + (zeta * zeta - 1.0).sqrt()) } else { omega };
-            candidates.push((rate, "hard stop"));
-        }
-        for (rate, what) in candidates {
-            if rate > stiffest.rate {
-                stiffest = StiffestMode { rate, joint: i, what };
-            }
+            consider(if zeta > 1.0 { omega * (zeta + (zeta * zeta - 1.0).sqrt()) } else { omega }, "hard stop");
         }
     }
     stiffest

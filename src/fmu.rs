@@ -25,7 +25,7 @@ use crate::robot::kinematics::{tcp_pose, tcp_velocity, wpr_from_rotation};
 use crate::robot::motor::electrics;
 use crate::robot::params::{parameter_table, ParamSpec, RobotParams};
 use crate::robot::system::RobotSystem;
-use crate::robot::{Vec3, Vec6, N_JOINTS};
+use crate::robot::{Vec6, N_JOINTS};
 use crate::sim::stability::check_step;
 use crate::sim::{advance, State};
 use crate::units::{self as u, unit_of};
@@ -584,10 +584,4 @@ motors), TCP pose and energies out.";
         m.refresh_outputs();
         Ok(m)
     }
-}
-
-/// TCP position (m, WORLD) for controller angles (rad) with default parameters: a
-/// convenience for examples and tests.
-pub fn default_tcp_position(controller_angles: &Vec6) -> Vec3 {
-    tcp_pose(&RobotParams::default(), &controller_to_physical(controller_angles)).position
 }

@@ -47,7 +47,7 @@ fn inverse_dynamics_undoes_forward_dynamics() {
 }
 
 #[test]
-fn articulated_body_algorithm_equals_crba_and_cholesky() {
+fn articulated_body_algorithm_equals_crba_and_ldlt() {
     for (p, seed) in [(RobotParams::default(), 11), (loaded_params(), 12)] {
         let model = DynamicModel::new(&p);
         let mut rng = Lcg(seed);

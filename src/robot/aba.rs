@@ -20,7 +20,7 @@
 //!    `qdd_i = (u_i - U_i^T X_i da_{i-1}) / D_i`, `da_i = X_i da_{i-1} + S_i qdd_i`.
 //!
 //! Counting accelerations from `a0` moves the velocity-product terms into the bias forces
-//! of pass 1, so pass 2 needs no `I^a c` products. Agrees with the CRBA + Cholesky path
+//! of pass 1, so pass 2 needs no `I^a c` products. Agrees with the CRBA + LDLᵀ path
 //! to 1e-12 relative (`tests/dynamics_laws.rs`) but is slower here (about 950 more
 //! instructions per call), so it is not on the hot path: figures in
 //! [`crate::robot::forward_dynamics`]'s module doc.

@@ -19,6 +19,7 @@ pub mod forward_dynamics;
 pub mod hard_stops;
 pub mod joints;
 pub mod kinematics;
+pub mod ldlt;
 pub mod motor;
 pub mod params;
 pub mod rnea;

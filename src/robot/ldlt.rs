@@ -1,0 +1,116 @@
+//! The linear solve of the forward dynamics: `A x = b` for the symmetric positive definite
+//! 6x6 joint-space inertia, by an `L D L^T` factorization written out for the fixed size.
+//!
+//! Why `L D L^T` rather than Cholesky (`L L^T`): the factorization is one chain of
+//! dependent operations (column j needs every column before it), so its time is latency,
+//! not arithmetic. Cholesky puts a square root and a division on that chain for every
+//! column and two more divisions per row in the triangular solves; `L D L^T` puts one
+//! division per column and none in the solves (the unit triangles are solved by
+//! multiplications, `D^-1` is applied as the six reciprocals). Measured with criterion on
+//! this machine (`benches/dynamics.rs`): 147 ns for the Cholesky solve this replaced.
+//!
+//! nalgebra's generic decompositions cost about three times the written-out Cholesky here.
+
+use super::unroll::unroll;
+use super::{Mat6, Vec6};
+
+/// Solves `a x = b` for a symmetric positive definite 6x6 `a`, reading only its lower
+/// triangle. `None` if `a` is not positive definite (a pivot `D_j` that is not positive,
+/// or NaN).
+#[inline(always)]
+// The written-out last column stores `u` entries that nothing reads (rustc's liveness
+// check does not see that its row loop is empty); the optimizer drops them.
+#[allow(unused_assignments)]
+pub fn ldlt_solve(a: &Mat6, b: &Vec6) -> Option<Vec6> {
+    const N: usize = 6;
+    // Below the diagonal: `l[i][j]` = L_ij. `u[i][j]` = L_ij D_j, the value before the
+    // division by the pivot, kept because the later columns need it.
+    let mut l = [[0.0f64; N]; N];
+    let mut u = [[0.0f64; N]; N];
+    let mut inv_d = [0.0f64; N];
+    unroll!(j in [0, 1, 2, 3, 4, 5] {
+        let mut d = a[(j, j)];
+        unroll!(k in [0, 1, 2, 3, 4] {
+            if k < j {
+                d -= l[j][k] * u[j][k];
+            }
+        });
+        if !(d > 0.0) {
+            return None;
+        }
+        inv_d[j] = 1.0 / d;
+        unroll!(i in [1, 2, 3, 4, 5] {
+            if i > j {
+                let mut v = a[(i, j)];
+                unroll!(k in [0, 1, 2, 3, 4] {
+                    if k < j {
+                        v -= l[i][k] * u[j][k];
+                    }
+                });
+                u[i][j] = v;
+                l[i][j] = v * inv_d[j];
+            }
+        });
+    });
+    // L y = b (unit diagonal), z = D^-1 y, then L^T x = z (unit diagonal).
+    let mut x = [0.0f64; N];
+    unroll!(i in [0, 1, 2, 3, 4, 5] {
+        let mut v = b[i];
+        unroll!(k in [0, 1, 2, 3, 4] {
+            if k < i {
+                v -= l[i][k] * x[k];
+            }
+        });
+        x[i] = v;
+    });
+    unroll!(i in [0, 1, 2, 3, 4, 5] {
+        x[i] *= inv_d[i];
+    });
+    unroll!(i in [5, 4, 3, 2, 1, 0] {
+        let mut v = x[i];
+        unroll!(k in [1, 2, 3, 4, 5] {
+            if k > i {
+                v -= l[k][i] * x[k];
+            }
+        });
+        x[i] = v;
+    });
+    Some(Vec6::from(x))
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn solves_like_nalgebra_and_refuses_matrices_that_are_not_positive_definite() {
+        let b = Mat6::from_fn(|i, j| ((i * 7 + j * 3) % 5) as f64 - 2.0);
+        let a = b * b.transpose() + Mat6::identity();
+        let rhs = Vec6::new(1.0, -2.0, 3.0, 0.5, -1.5, 2.5);
+        let x = ldlt_solve(&a, &rhs).unwrap();
+        let reference = a.cholesky().unwrap().solve(&rhs);
+        assert!((x - reference).norm() < 1e-12 * reference.norm(), "{x} vs {reference}");
+        assert!((a * x - rhs).norm() < 1e-12 * rhs.norm());
+        let mut indefinite = a;
+        indefinite[(3, 3)] = -1.0;
+        assert!(ldlt_solve(&indefinite, &rhs).is_none());
+        let mut semidefinite = Mat6::identity();
+        semidefinite[(5, 5)] = 0.0;
+        assert!(ldlt_solve(&semidefinite, &rhs).is_none());
+        assert!(ldlt_solve(&Mat6::from_element(f64::NAN), &rhs).is_none());
+    }
+
+    #[test]
+    fn reads_only_the_lower_triangle() {
+        let b = Mat6::from_fn(|i, j| (i as f64 + 1.0) * 0.3 - (j as f64) * 0.1 + if i == j { 2.0 } else { 0.0 });
+        let a = b * b.transpose();
+        let mut lower_only = a;
+        for i in 0..6 {
+            for j in i + 1..6 {
+                lower_only[(i, j)] = f64::NAN;
+            }
+        }
+        let rhs = Vec6::new(0.3, 0.1, -0.2, 0.7, 0.0, -1.0);
+        assert_eq!(ldlt_solve(&lower_only, &rhs), ldlt_solve(&a, &rhs));
+    }
+}

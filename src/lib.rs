@@ -13,9 +13,11 @@
 //! (`fmus/robot/`: `export_fmi2!(fanuc_am100ib::fmu::RobotFmu)`, `fmus/controller/`:
 //! `export_fmi2!(fanuc_am100ib::controller_fmu::ControllerFmu)`).
 pub mod control;
+pub mod cpu;
 pub mod controller_fmu;
 pub mod fmi2;
 pub mod fmu;
+pub mod math;
 pub mod model_description;
 pub mod robot;
 pub mod sim;

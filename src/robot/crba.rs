@@ -91,6 +91,7 @@ impl Composite {
 }
 
 /// The arm's mass matrix (kg.m2) in physical joint coordinates, rotor inertia excluded.
+#[inline(always)]
 pub fn mass_matrix(model: &DynamicModel, rot: &JointRotations) -> Mat6 {
     let mut composite: [Composite; N_JOINTS] = std::array::from_fn(|i| {
         let b = &model.bodies[i];

@@ -33,7 +33,16 @@ impl MotorInputs {
 /// stiction); `coulomb_speed` sets how fast it reaches the full Coulomb torque.
 #[inline]
 pub fn internal_friction(d: &DriveParams, motor_speed: f64) -> f64 {
-    d.viscous * motor_speed + d.coulomb * (motor_speed / d.coulomb_speed).tanh()
+    internal_frictions(&[*d], &[motor_speed])[0]
+}
+
+/// [`internal_friction`] of several shafts at once (the `tanh` evaluated for all lanes
+/// together, see [`crate::math`]).
+#[inline(always)]
+pub fn internal_frictions<const N: usize>(drives: &[DriveParams; N], motor_speeds: &[f64; N]) -> [f64; N] {
+    let relative_speeds: [f64; N] = std::array::from_fn(|i| motor_speeds[i] / drives[i].coulomb_speed);
+    let smoothing = crate::math::tanh(&relative_speeds);
+    std::array::from_fn(|i| drives[i].viscous * motor_speeds[i] + drives[i].coulomb * smoothing[i])
 }
 
 /// Motor-side quantities of one evaluation.
@@ -49,16 +58,12 @@ pub struct DriveState {
 }
 
 /// Evaluate the drive train at physical joint speeds `theta_dot`.
-#[inline]
+#[inline(always)]
 pub fn drive_state(params: &RobotParams, theta_dot: &Vec6, inputs: &MotorInputs) -> DriveState {
-    let mut s = DriveState { motor_speed: Vec6::zeros(), friction: Vec6::zeros(), joint_torque: Vec6::zeros() };
-    for i in 0..N_JOINTS {
-        let d = &params.drives[i];
-        let speed = d.ratio * theta_dot[i];
-        let friction = internal_friction(d, speed);
-        s.motor_speed[i] = speed;
-        s.friction[i] = friction;
-        s.joint_torque[i] = d.ratio * (inputs.drive_torque[i] + inputs.friction_torque[i] - friction);
-    }
-    s
+    let motor_speed: [f64; N_JOINTS] = std::array::from_fn(|i| params.drives[i].ratio * theta_dot[i]);
+    let friction = internal_frictions(&params.drives, &motor_speed);
+    let joint_torque = Vec6::from_fn(|i, _| {
+        params.drives[i].ratio * (inputs.drive_torque[i] + inputs.friction_torque[i] - friction[i])
+    });
+    DriveState { motor_speed: Vec6::from(motor_speed), friction: Vec6::from(friction), joint_torque }
 }

@@ -97,9 +97,10 @@ impl DynamicModel {
     }
 
     /// Joint rotations for physical angles `theta` (rad).
-    #[inline]
+    #[inline(always)]
     pub fn rotations(&self, theta: &Vec6) -> JointRotations {
-        let r: [AxisRotation; N_JOINTS] = std::array::from_fn(|i| JOINT_AXES[i].axis_rotation(theta[i]));
-        JointRotations { sin: r.map(|r| r.sin), cos: r.map(|r| r.cos) }
+        let signed_angles: [f64; N_JOINTS] = std::array::from_fn(|i| JOINT_AXES[i].sign * theta[i]);
+        let (sin, cos) = crate::math::sin_cos(&signed_angles);
+        JointRotations { sin, cos }
     }
 }

@@ -29,15 +29,18 @@ use super::rnea::rnea;
 use super::ldlt::ldlt_solve;
 use super::{Mat6, Vec6};
 
-/// Physical joint accelerations (rad/s2) under generalized joint torques `tau`
-/// (N.m on the physical axes: drive torque through the gear plus any stop torque),
-/// with the reflected rotor inertia on the diagonal. `None` when the inertia matrix
-/// is not positive definite (a parameter set without inertia on some joint).
-pub fn forward_dynamics(model: &DynamicModel, theta: &Vec6, theta_dot: &Vec6, tau: &Vec6) -> Option<Vec6> {
-    forward_dynamics_crba(model, theta, theta_dot, tau)
+crate::cpu::multiversion! {
+    /// Physical joint accelerations (rad/s2) under generalized joint torques `tau`
+    /// (N.m on the physical axes: drive torque through the gear plus any stop torque),
+    /// with the reflected rotor inertia on the diagonal. `None` when the inertia matrix
+    /// is not positive definite (a parameter set without inertia on some joint).
+    pub fn forward_dynamics(model: &DynamicModel, theta: &Vec6, theta_dot: &Vec6, tau: &Vec6) -> Option<Vec6> {
+        forward_dynamics_crba(model, theta, theta_dot, tau)
+    }
 }
 
 /// [`forward_dynamics`] by the mass matrix (CRBA), the RNEA bias and an `L D L^T` solve.
+#[inline(always)]
 pub fn forward_dynamics_crba(model: &DynamicModel, theta: &Vec6, theta_dot: &Vec6, tau: &Vec6) -> Option<Vec6> {
     let rot = model.rotations(theta);
     let bias = rnea(model, &rot, theta_dot, &Vec6::zeros(), &model.gravity);
@@ -45,9 +48,45 @@ pub fn forward_dynamics_crba(model: &DynamicModel, theta: &Vec6, theta_dot: &Vec
     ldlt_solve(&inertia, &(tau - bias))
 }
 
-/// Generalized joint torques (N.m) that give accelerations `qdd`: the arm's inverse
-/// dynamics plus the reflected rotor inertia. The inverse of [`forward_dynamics`].
-pub fn inverse_dynamics(model: &DynamicModel, theta: &Vec6, theta_dot: &Vec6, qdd: &Vec6) -> Vec6 {
-    let rot = model.rotations(theta);
-    rnea(model, &rot, theta_dot, qdd, &model.gravity) + model.armature.component_mul(qdd)
+crate::cpu::multiversion! {
+    /// Generalized joint torques (N.m) that give accelerations `qdd`: the arm's inverse
+    /// dynamics plus the reflected rotor inertia. The inverse of [`forward_dynamics`].
+    pub fn inverse_dynamics(model: &DynamicModel, theta: &Vec6, theta_dot: &Vec6, qdd: &Vec6) -> Vec6 {
+        let rot = model.rotations(theta);
+        rnea(model, &rot, theta_dot, qdd, &model.gravity) + model.armature.component_mul(qdd)
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::robot::params::RobotParams;
+
+    /// The entry points run the AVX2 compilation on a CPU that has it; the kernels called
+    /// from this (baseline) test function run the baseline one. Equal to the bit.
+    #[test]
+    fn both_code_paths_give_the_same_bits() {
+        if !crate::cpu::runs_avx2_code_path() {
+            eprintln!("this CPU has no AVX2: both sides run the baseline compilation");
+        }
+        let mut params = RobotParams::default();
+        params.payload.mass = 6.0;
+        params.payload.com = crate::robot::Vec3::new(0.02, -0.03, 0.08);
+        let model = DynamicModel::new(&params);
+        let mut seed = 7u64;
+        let mut random = |scale: f64| {
+            Vec6::from_fn(|_, _| {
+                seed = seed.wrapping_mul(6364136223846793005).wrapping_add(1442695040888963407);
+                ((seed >> 11) as f64 / (1u64 << 53) as f64 * 2.0 - 1.0) * scale
+            })
+        };
+        for _ in 0..2000 {
+            let (theta, theta_dot, tau) = (random(4.0), random(3.0), random(500.0));
+            let accel = forward_dynamics(&model, &theta, &theta_dot, &tau).unwrap();
+            assert_eq!(accel.map(f64::to_bits), forward_dynamics_crba(&model, &theta, &theta_dot, &tau).unwrap().map(f64::to_bits));
+            let rot = model.rotations(&theta);
+            let baseline = rnea(&model, &rot, &theta_dot, &accel, &model.gravity) + model.armature.component_mul(&accel);
+            assert_eq!(inverse_dynamics(&model, &theta, &theta_dot, &accel).map(f64::to_bits), baseline.map(f64::to_bits));
+        }
+    }
 }

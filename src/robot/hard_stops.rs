@@ -19,7 +19,7 @@ pub const DAMPING_RAMP: f64 = 5e-4;
 
 /// Torque of one stop on its controller coordinate (N.m), from the controller angle
 /// `j` (rad) and speed `jd` (rad/s).
-#[inline]
+#[inline(always)]
 pub fn stop_torque(lim: &JointLimits, j: f64, jd: f64) -> f64 {
     let damping = |depth: f64| lim.stop_damping * (depth / DAMPING_RAMP).min(1.0) * jd;
     if j > lim.upper {
@@ -35,7 +35,7 @@ pub fn stop_torque(lim: &JointLimits, j: f64, jd: f64) -> f64 {
 
 /// Generalized stop torques on the physical joint axes (N.m); zero when the hard stops
 /// are off. Takes physical angles and speeds.
-#[inline]
+#[inline(always)]
 pub fn stop_torques(params: &RobotParams, theta: &Vec6, theta_dot: &Vec6) -> Vec6 {
     if !params.hard_stops {
         return Vec6::zeros();

@@ -40,7 +40,7 @@ pub struct Electrics {
 }
 
 /// The electrics of motor `m` producing `drive_torque` (N.m) at `motor_speed` (rad/s).
-#[inline]
+#[inline(always)]
 pub fn electrics(m: &MotorParams, drive_torque: f64, motor_speed: f64) -> Electrics {
     let current = drive_torque / m.torque_constant;
     let voltage = m.resistance * current + m.back_emf_constant * motor_speed;

@@ -16,6 +16,7 @@ use super::{Vec3, Vec6, N_JOINTS};
 /// Torques on the six physical joint axes (N.m) that move the arm (links and payload)
 /// with physical speeds `qd` and accelerations `qdd` at the angles whose rotations are
 /// `rot`, under `gravity` (WORLD, m/s2; pass zero for the inertial part alone).
+#[inline(always)]
 pub fn rnea(model: &DynamicModel, rot: &JointRotations, qd: &Vec6, qdd: &Vec6, gravity: &Vec3) -> Vec6 {
     let mut force = [Vec3::zeros(); N_JOINTS];
     let mut moment = [Vec3::zeros(); N_JOINTS];

@@ -7,7 +7,7 @@
 
 use super::drive::{drive_state, DriveState, MotorInputs};
 use super::dynamics::DynamicModel;
-use super::forward_dynamics::forward_dynamics;
+use super::forward_dynamics::forward_dynamics_crba;
 use super::hard_stops::stop_torques;
 use super::params::RobotParams;
 use super::Vec6;
@@ -42,11 +42,14 @@ impl RobotSystem {
 
     /// The dynamics at physical angles `theta` and speeds `theta_dot` under `inputs`.
     /// `None` when the inertia matrix is singular (no inertia on some joint).
-    #[inline]
+    ///
+    /// A kernel (see [`crate::cpu`]): inlined into the integrator's entry points; called
+    /// directly it runs the baseline compilation.
+    #[inline(always)]
     pub fn evaluate(&self, theta: &Vec6, theta_dot: &Vec6, inputs: &MotorInputs) -> Option<Evaluation> {
         let drive = drive_state(&self.params, theta_dot, inputs);
         let stop_torque = stop_torques(&self.params, theta, theta_dot);
-        let theta_ddot = forward_dynamics(&self.model, theta, theta_dot, &(drive.joint_torque + stop_torque))?;
+        let theta_ddot = forward_dynamics_crba(&self.model, theta, theta_dot, &(drive.joint_torque + stop_torque))?;
         let member_torque = drive.joint_torque - self.model.armature.component_mul(&theta_ddot);
         Some(Evaluation { theta_ddot, drive, stop_torque, member_torque })
     }

@@ -29,8 +29,9 @@ pub struct Diverged {
 }
 
 /// One RK4 step of length `h`. `None` if an evaluation failed (singular inertia).
-#[inline]
-pub fn rk4_step(system: &RobotSystem, state: &State, inputs: &MotorInputs, h: f64) -> Option<State> {
+/// The kernel of [`rk4_step`] and [`advance`] (see [`crate::cpu`]).
+#[inline(always)]
+fn rk4(system: &RobotSystem, state: &State, inputs: &MotorInputs, h: f64) -> Option<State> {
     let (k1, _) = Rate::of(system, state, inputs)?;
     let (k2, _) = Rate::of(system, &state.advanced(0.5 * h, &k1), inputs)?;
     let (k3, _) = Rate::of(system, &state.advanced(0.5 * h, &k2), inputs)?;
@@ -38,45 +39,91 @@ pub fn rk4_step(system: &RobotSystem, state: &State, inputs: &MotorInputs, h: f6
     Some(state.advanced(h, &Rate::rk4_mean(&k1, &k2, &k3, &k4)))
 }
 
-/// Integrate `state` from `t` to `t_end` with steps of at most `h`. On failure the
-/// state is left as it was at the returned [`Diverged::time`]; the caller decides
-/// whether to keep it or restore the state from before the call.
-pub fn advance(system: &RobotSystem, state: &mut State, t: f64, t_end: f64, h: f64, inputs: &MotorInputs) -> Result<(), Diverged> {
-    let span = t_end - t;
-    if span <= 0.0 {
-        return Ok(());
+crate::cpu::multiversion! {
+    /// One RK4 step of length `h`. `None` if an evaluation failed (singular inertia).
+    pub fn rk4_step(system: &RobotSystem, state: &State, inputs: &MotorInputs, h: f64) -> Option<State> {
+        rk4(system, state, inputs, h)
     }
-    let n = ((span / h) - 1e-9).ceil().max(1.0);
-    if !(n <= MAX_SUBSTEPS as f64) {
-        return Err(Diverged {
-            time: t,
-            reason: format!(
-                "a step of {span} s would take {n:e} RK4 steps of solver.step = {h} s, more than {MAX_SUBSTEPS}: use a shorter communication step"
-            ),
-        });
-    }
-    let n = n as u64;
-    for k in 0..n {
-        let t_k = t + k as f64 * h;
-        let step = if k + 1 == n { t_end - t_k } else { h };
-        let next = rk4_step(system, state, inputs, step).ok_or_else(|| Diverged {
-            time: t_k,
-            reason: "the inertia matrix is not positive definite".into(),
-        })?;
-        if !next.is_finite() {
-            return Err(Diverged { time: t_k, reason: format!("the state became non-finite in the step from t = {t_k} s") });
+}
+
+crate::cpu::multiversion! {
+    /// Integrate `state` from `t` to `t_end` with steps of at most `h`. On failure the
+    /// state is left as it was at the returned [`Diverged::time`]; the caller decides
+    /// whether to keep it or restore the state from before the call.
+    pub fn advance(system: &RobotSystem, state: &mut State, t: f64, t_end: f64, h: f64, inputs: &MotorInputs) -> Result<(), Diverged> {
+        let span = t_end - t;
+        if span <= 0.0 {
+            return Ok(());
         }
-        if let Some(i) = next.theta_dot.iter().position(|w| w.abs() > DIVERGENCE_SPEED) {
+        let n = ((span / h) - 1e-9).ceil().max(1.0);
+        if !(n <= MAX_SUBSTEPS as f64) {
             return Err(Diverged {
-                time: t_k,
+                time: t,
                 reason: format!(
-                    "joint {} speed {} rad/s exceeds {DIVERGENCE_SPEED} rad/s in the step from t = {t_k} s: the motion diverged",
-                    i + 1,
-                    next.theta_dot[i]
+                    "a step of {span} s would take {n:e} RK4 steps of solver.step = {h} s, more than {MAX_SUBSTEPS}: use a shorter communication step"
                 ),
             });
         }
-        *state = next;
+        let n = n as u64;
+        for k in 0..n {
+            let t_k = t + k as f64 * h;
+            let step = if k + 1 == n { t_end - t_k } else { h };
+            let next = rk4(system, state, inputs, step).ok_or_else(|| Diverged {
+                time: t_k,
+                reason: "the inertia matrix is not positive definite".into(),
+            })?;
+            if !next.is_finite() {
+                return Err(Diverged { time: t_k, reason: format!("the state became non-finite in the step from t = {t_k} s") });
+            }
+            if let Some(i) = next.theta_dot.iter().position(|w| w.abs() > DIVERGENCE_SPEED) {
+                return Err(Diverged {
+                    time: t_k,
+                    reason: format!(
+                        "joint {} speed {} rad/s exceeds {DIVERGENCE_SPEED} rad/s in the step from t = {t_k} s: the motion diverged",
+                        i + 1,
+                        next.theta_dot[i]
+                    ),
+                });
+            }
+            *state = next;
+        }
+        Ok(())
     }
-    Ok(())
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::robot::{RobotParams, Vec6};
+
+    /// `advance` runs the AVX2 compilation on a CPU that has it; the kernel called from
+    /// this (baseline) test function runs the baseline one. Two seconds with friction,
+    /// a J2 hard-stop impact and every energy integral: equal to the bit at every step.
+    #[test]
+    fn both_code_paths_give_the_same_bits_over_a_trajectory() {
+        if !crate::cpu::runs_avx2_code_path() {
+            eprintln!("this CPU has no AVX2: both sides run the baseline compilation");
+        }
+        let system = RobotSystem::new(RobotParams::default());
+        let inputs = MotorInputs {
+            drive_torque: Vec6::new(1.5, 6.0, -2.0, 0.3, -0.2, 0.1),
+            friction_torque: Vec6::new(0.0, 0.0, 0.1, 0.0, -0.05, 0.0),
+        };
+        let start = State::at_rest(Vec6::new(0.2, 0.5, 0.3, 0.1, -0.4, 0.8), Vec6::zeros());
+        let (mut dispatched, mut baseline) = (start, start);
+        let h = 1e-3;
+        for k in 0..200 {
+            let t = k as f64 * 0.01;
+            let t_end = t + 0.01;
+            advance(&system, &mut dispatched, t, t_end, h, &inputs).unwrap();
+            // The same substeps as `advance`: nine of h and a last one that ends at t_end.
+            for j in 0..10 {
+                let t_j = t + j as f64 * h;
+                let step = if j == 9 { t_end - t_j } else { h };
+                baseline = rk4(&system, &baseline, &inputs, step).unwrap();
+            }
+            assert_eq!(format!("{dispatched:?}"), format!("{baseline:?}"), "at t = {} s", t + 0.01);
+        }
+        assert!(dispatched.stop_work < -1.0, "the trajectory should hit a stop: {}", dispatched.stop_work);
+    }
 }

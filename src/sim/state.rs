@@ -44,7 +44,7 @@ impl State {
     }
 
     /// `self + h * rate`.
-    #[inline]
+    #[inline(always)]
     pub fn advanced(&self, h: f64, rate: &Rate) -> State {
         State {
             theta: self.theta + rate.theta * h,
@@ -69,7 +69,7 @@ impl State {
 
 impl Rate {
     /// The rate of change of `state` under `inputs`, with the evaluation it came from.
-    #[inline]
+    #[inline(always)]
     pub fn of(system: &RobotSystem, state: &State, inputs: &MotorInputs) -> Option<(Rate, Evaluation)> {
         let e = system.evaluate(&state.theta, &state.theta_dot, inputs)?;
         let mut drive_power = 0.0;
@@ -96,7 +96,7 @@ impl Rate {
     }
 
     /// Weighted sum `(a + 2b + 2c + d) / 6` of RK4.
-    #[inline]
+    #[inline(always)]
     pub(crate) fn rk4_mean(a: &Rate, b: &Rate, c: &Rate, d: &Rate) -> Rate {
         let mix = |x: &Vec6, y: &Vec6, z: &Vec6, w: &Vec6| (x + (y + z) * 2.0 + w) / 6.0;
         let mix1 = |x: f64, y: f64, z: f64, w: f64| (x + 2.0 * (y + z) + w) / 6.0;

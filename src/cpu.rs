@@ -11,6 +11,14 @@
 //! (the `both_code_paths_give_the_same_bits` tests of `robot::forward_dynamics` and
 //! `sim::integrator` compare them). The CPU check is one cached load per call.
 //!
+//! # Forcing the baseline: `AM100IB_CODE_PATH=baseline`
+//! Valgrind 3.19 does not decode every AVX instruction LLVM emits (it stops with
+//! "unhandled instruction bytes: 0xC5 0x79 0xD6", a register-to-register `vmovq`), so
+//! `build/memcheck` and callgrind profiles set this environment variable. It is read
+//! once per process (the only process-wide setting of the crate: it is fixed before the
+//! first entry point runs and never changes, like the CPU's own features). Both
+//! compilations are the same Rust code, so a memory check of one holds for the other.
+//!
 //! # Entry points and kernels
 //! [`multiversion!`] wraps an entry point (`forward_dynamics`, `inverse_dynamics`,
 //! `rk4_step`, `advance`). What the entry point calls must be inlined into it to be part
@@ -32,8 +40,8 @@ macro_rules! multiversion {
             #[inline(always)]
             fn with_baseline($($arg: $ty),*) -> $ret $body
             #[cfg(target_arch = "x86_64")]
-            if std::arch::is_x86_feature_detected!("avx2") {
-                // SAFETY: the CPU supports AVX2, checked just above.
+            if $crate::cpu::runs_avx2_code_path() {
+                // SAFETY: the CPU supports AVX2, checked by runs_avx2_code_path.
                 return unsafe { with_avx2($($arg),*) };
             }
             with_baseline($($arg),*)
@@ -42,11 +50,20 @@ macro_rules! multiversion {
 }
 pub(crate) use multiversion;
 
-/// Whether the entry points run their AVX2 compilation on this CPU.
+/// The environment variable that forces the baseline compilation when set to `baseline`.
+pub const CODE_PATH_VARIABLE: &str = "AM100IB_CODE_PATH";
+
+/// Whether the entry points run their AVX2 compilation: the CPU has AVX2 and
+/// [`CODE_PATH_VARIABLE`] does not ask for the baseline.
+#[inline]
 pub fn runs_avx2_code_path() -> bool {
     #[cfg(target_arch = "x86_64")]
     {
-        std::arch::is_x86_feature_detected!("avx2")
+        static AVX2: std::sync::OnceLock<bool> = std::sync::OnceLock::new();
+        *AVX2.get_or_init(|| {
+            let baseline_forced = std::env::var_os(CODE_PATH_VARIABLE).is_some_and(|v| v == "baseline");
+            std::arch::is_x86_feature_detected!("avx2") && !baseline_forced
+        })
     }
     #[cfg(not(target_arch = "x86_64"))]
     {

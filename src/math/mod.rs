@@ -2,16 +2,16 @@
 //!
 //! Each evaluation of the equations of motion needs the sine and cosine of six joint
 //! angles and the hyperbolic tangent of six motor speeds (the Coulomb friction
-//! smoothing). One libm call per value cost 86 ns (`sin_cos`) and about 120 ns (`tanh`)
-//! of an 865 ns evaluation (criterion, `benches/dynamics.rs`). The functions here are
-//! written as straight-line code over an array of lanes: polynomial kernels after a
-//! branch-free range reduction, with the quadrant and sign chosen by bit masks. LLVM
-//! turns such loops into packed SSE2 (or AVX) instructions.
+//! smoothing). One libm call per value cost 86 ns for the rotations (Rust's `sin_cos` is
+//! a `sin` and a `cos` call) and 113 ns for the six `tanh`. The functions here are
+//! straight-line code over an array of lanes (a branch-free range reduction, polynomials
+//! by Estrin's scheme, the quadrant and sign chosen by bit masks), which LLVM turns into
+//! packed SSE2 or AVX instructions: about 50 ns for each of the two (criterion,
+//! `benches/dynamics.rs`, `joint_rotations` and `drive_state`).
 //!
-//! Being our own code rather than the platform's libm, the results are also the same
-//! to the bit on every platform, and so are the simulation results built on them.
-//! Accuracy (tests in each file): `sin_cos` within 1 ulp of glibc's, `tanh` within
-//! 2.1 ulp of the exact value.
+//! Being our own code rather than the platform's libm, they also give the same bits on
+//! every platform. Accuracy (tests in each file): `sin_cos` within 1 ulp of glibc's,
+//! `tanh` within 2.1 ulp of the exact value.
 
 mod sin_cos;
 mod tanh;

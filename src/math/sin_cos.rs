@@ -45,28 +45,33 @@ pub fn sin_cos<const N: usize>(x: &[f64; N]) -> ([f64; N], [f64; N]) {
         let a = x[i].abs();
         let (k, k_bits) = round_to_integer(a * TWO_OVER_PI);
         // a - k pi/2 as y0 + y1 (a double-double): k * PIO2_1 and k * PIO2_2 are exact and
-        // so is the first difference; the second one's rounding error is kept (two-sum),
-        // so that results near a zero of sin or cos keep their relative accuracy.
+        // so is the first difference; the second one's rounding error is kept (two-sum)
+        // with the next parts of pi/2, so that results near a zero of sin or cos keep
+        // their relative accuracy.
         let t = a - k * PIO2_1;
         let w = k * PIO2_2;
         let r = t - w;
         let t_part = r + w;
         let w_part = r - t_part;
         let r_err = (t - t_part) - (w + w_part);
-        let tail = r_err - k * PIO2_3 - k * PIO2_3T;
-        let y0 = r + tail;
-        let y1 = (r - y0) + tail;
+        // The correction y1 enters linearly at the end (as fdlibm's tail argument), so
+        // that the polynomials start from y0 = r without waiting for it.
+        let y1 = r_err - k * PIO2_3 - k * PIO2_3T;
+        let y0 = r;
         let z = y0 * y0;
+        let z2 = z * z;
         let v = z * y0;
-        // sin(y0 + y1) = sin y0 + y1 cos y0, to first order in the tiny y1.
-        let sin_poly = S2 + z * (S3 + z * (S4 + z * (S5 + z * S6)));
+        // Estrin's scheme: the pairs are independent, so the chain is three levels deep
+        // instead of Horner's six (the rotations start every evaluation: latency counts).
+        let sin_poly = (S2 + z * S3) + z2 * ((S4 + z * S5) + z2 * S6);
+        // sin(y0 + y1) = sin y0 + y1 (1 - z/2), to first order in the tiny y1.
         let sin_r = y0 - ((z * (0.5 * y1 - v * sin_poly) - y1) - v * S1);
         // cos(y0 + y1) = cos y0 - y0 y1; 1 - z/2 rounded plus its rounding error keeps
         // the kernel within 1 ulp.
         let half_z = 0.5 * z;
         let w = 1.0 - half_z;
-        let cos_poly = C1 + z * (C2 + z * (C3 + z * (C4 + z * (C5 + z * C6))));
-        let cos_r = w + (((1.0 - w) - half_z) + (z * z * cos_poly - y0 * y1));
+        let cos_poly = (C1 + z * C2) + z2 * ((C3 + z * C4) + z2 * (C5 + z * C6));
+        let cos_r = w + (((1.0 - w) - half_z) + (z2 * cos_poly - y0 * y1));
         // Quadrant q = k mod 4: (sin, cos) = (s, c), (c, -s), (-s, -c), (-c, s).
         let q = k_bits & 3;
         let swap = (q & 1).wrapping_neg();

@@ -27,7 +27,7 @@ use super::crba::mass_matrix;
 use super::dynamics::DynamicModel;
 use super::rnea::rnea;
 use super::ldlt::ldlt_solve;
-use super::{Mat6, Vec6};
+use super::Vec6;
 
 crate::cpu::multiversion! {
     /// Physical joint accelerations (rad/s2) under generalized joint torques `tau`
@@ -44,7 +44,10 @@ crate::cpu::multiversion! {
 pub fn forward_dynamics_crba(model: &DynamicModel, theta: &Vec6, theta_dot: &Vec6, tau: &Vec6) -> Option<Vec6> {
     let rot = model.rotations(theta);
     let bias = rnea(model, &rot, theta_dot, &Vec6::zeros(), &model.gravity);
-    let inertia = mass_matrix(model, &rot) + Mat6::from_diagonal(&model.armature);
+    let mut inertia = mass_matrix(model, &rot);
+    for i in 0..6 {
+        inertia[(i, i)] += model.armature[i];
+    }
     ldlt_solve(&inertia, &(tau - bias))
 }
 

@@ -17,60 +17,66 @@ use super::{Mat6, Vec6};
 /// Solves `a x = b` for a symmetric positive definite 6x6 `a`, reading only its lower
 /// triangle. `None` if `a` is not positive definite (a pivot `D_j` that is not positive,
 /// or NaN).
+///
+/// Right-looking and by columns: once column j is known, it updates every later column
+/// at once, and the later columns' entries lie next to each other in `w`, so that the
+/// updates (and the triangular solves) run as packed operations.
 #[inline(always)]
-// The written-out last column stores `u` entries that nothing reads (rustc's liveness
-// check does not see that its row loop is empty); the optimizer drops them.
-#[allow(unused_assignments)]
 pub fn ldlt_solve(a: &Mat6, b: &Vec6) -> Option<Vec6> {
     const N: usize = 6;
-    // Below the diagonal: `l[i][j]` = L_ij. `u[i][j]` = L_ij D_j, the value before the
-    // division by the pivot, kept because the later columns need it.
-    let mut l = [[0.0f64; N]; N];
-    let mut u = [[0.0f64; N]; N];
-    let mut inv_d = [0.0f64; N];
+    // w[j][i], i >= j: the lower triangle by columns. Column j holds a_ij as updated by
+    // the columns before it, i.e. u_ij = L_ij D_j, until it is divided by its pivot.
+    let mut w = [[0.0f64; N]; N];
     unroll!(j in [0, 1, 2, 3, 4, 5] {
-        let mut d = a[(j, j)];
-        unroll!(k in [0, 1, 2, 3, 4] {
-            if k < j {
-                d -= l[j][k] * u[j][k];
+        unroll!(i in [0, 1, 2, 3, 4, 5] {
+            if i >= j {
+                w[j][i] = a[(i, j)];
             }
         });
+    });
+    let mut inv_d = [0.0f64; N];
+    unroll!(j in [0, 1, 2, 3, 4, 5] {
+        let d = w[j][j];
         if !(d > 0.0) {
             return None;
         }
         inv_d[j] = 1.0 / d;
+        let u = w[j];
         unroll!(i in [1, 2, 3, 4, 5] {
             if i > j {
-                let mut v = a[(i, j)];
-                unroll!(k in [0, 1, 2, 3, 4] {
-                    if k < j {
-                        v -= l[i][k] * u[j][k];
+                w[j][i] = u[i] * inv_d[j];
+            }
+        });
+        // a_ik -= L_ij D_j L_kj for the later columns k and their rows i >= k.
+        unroll!(k in [1, 2, 3, 4, 5] {
+            if k > j {
+                let l_kj = w[j][k];
+                unroll!(i in [1, 2, 3, 4, 5] {
+                    if i >= k {
+                        w[k][i] -= u[i] * l_kj;
                     }
                 });
-                u[i][j] = v;
-                l[i][j] = v * inv_d[j];
             }
         });
     });
-    // L y = b (unit diagonal), z = D^-1 y, then L^T x = z (unit diagonal).
-    let mut x = [0.0f64; N];
-    unroll!(i in [0, 1, 2, 3, 4, 5] {
-        let mut v = b[i];
-        unroll!(k in [0, 1, 2, 3, 4] {
-            if k < i {
-                v -= l[i][k] * x[k];
+    // L y = b by columns (unit diagonal), z = D^-1 y, then L^T x = z by rows of L^T,
+    // which are the columns of L (unit diagonal).
+    let mut x = [b[0], b[1], b[2], b[3], b[4], b[5]];
+    unroll!(j in [0, 1, 2, 3, 4] {
+        unroll!(i in [1, 2, 3, 4, 5] {
+            if i > j {
+                x[i] -= w[j][i] * x[j];
             }
         });
-        x[i] = v;
     });
     unroll!(i in [0, 1, 2, 3, 4, 5] {
         x[i] *= inv_d[i];
     });
-    unroll!(i in [5, 4, 3, 2, 1, 0] {
+    unroll!(i in [4, 3, 2, 1, 0] {
         let mut v = x[i];
         unroll!(k in [1, 2, 3, 4, 5] {
             if k > i {
-                v -= l[k][i] * x[k];
+                v -= w[i][k] * x[k];
             }
         });
         x[i] = v;

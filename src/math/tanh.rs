@@ -60,11 +60,13 @@ pub fn tanh<const N: usize>(x: &[f64; N]) -> [f64; N] {
         // Written as a comparison, not `min`, so that a NaN goes on through.
         let a = if a > SATURATION { SATURATION } else { a };
         let t = -2.0 * a;
-        let (k, _) = round_to_integer(t * INV_LN2);
+        let (k, k_bits) = round_to_integer(t * INV_LN2);
         let r = (t - k * LN2_HI) - k * LN2_LO;
         let expm1_r = r + r * r * series(r);
-        // 2^k for k in [-58, 0], built from its exponent bits.
-        let scale = f64::from_bits(((k as i64 + 1023) as u64) << 52);
+        // 2^k for k in [-58, 0], its exponent k + 1023 put in place from the integer
+        // bits of the rounding: shifting by 52 keeps their low 12 bits, k + 1023 itself.
+        // (`k as i64` would be a conversion that SSE2 and AVX2 have no packed form of.)
+        let scale = f64::from_bits(k_bits.wrapping_add(1023) << 52);
         let (numerator, denominator) = if k >= -1.0 {
             let e = scale * expm1_r + (scale - 1.0);
             (-e, 2.0 + e)

@@ -42,8 +42,11 @@ pub fn stop_torques(params: &RobotParams, theta: &Vec6, theta_dot: &Vec6) -> Vec
     }
     let j = physical_to_controller(theta);
     let jd = physical_to_controller(theta_dot);
-    let on_controller = Vec6::from_fn(|i, _| stop_torque(&params.limits[i], j[i], jd[i]));
-    debug_assert_eq!(on_controller.len(), N_JOINTS);
+    // A plain loop: `Vec6::from_fn` stayed a call to a function compiled for the baseline.
+    let mut on_controller = Vec6::zeros();
+    for i in 0..N_JOINTS {
+        on_controller[i] = stop_torque(&params.limits[i], j[i], jd[i]);
+    }
     controller_forces_to_physical(&on_controller)
 }
 

@@ -39,12 +39,43 @@ pub struct Electrics {
     pub copper_loss: f64,
 }
 
+/// What a driving torque sets in a motor whatever its speed: the current, the copper
+/// loss, and the factor of the back-EMF power `Ke i w`. The integrator computes it once
+/// per call, since the inputs are held over the call.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct CurrentLoad {
+    /// A
+    pub current: f64,
+    /// `R i^2` (W).
+    pub copper_loss: f64,
+    /// `Ke i` (W per rad/s of motor speed).
+    pub back_emf_power_per_speed: f64,
+}
+
+impl CurrentLoad {
+    #[inline(always)]
+    pub fn new(m: &MotorParams, drive_torque: f64) -> Self {
+        let current = drive_torque / m.torque_constant;
+        CurrentLoad {
+            current,
+            copper_loss: m.resistance * current * current,
+            back_emf_power_per_speed: m.back_emf_constant * current,
+        }
+    }
+
+    /// Electrical power drawn at `motor_speed` (rad/s): `u i = R i^2 + Ke i w` (W).
+    #[inline(always)]
+    pub fn power(&self, motor_speed: f64) -> f64 {
+        self.copper_loss + self.back_emf_power_per_speed * motor_speed
+    }
+}
+
 /// The electrics of motor `m` producing `drive_torque` (N.m) at `motor_speed` (rad/s).
 #[inline(always)]
 pub fn electrics(m: &MotorParams, drive_torque: f64, motor_speed: f64) -> Electrics {
-    let current = drive_torque / m.torque_constant;
-    let voltage = m.resistance * current + m.back_emf_constant * motor_speed;
-    Electrics { current, voltage, power: voltage * current, copper_loss: m.resistance * current * current }
+    let load = CurrentLoad::new(m, drive_torque);
+    let voltage = m.resistance * load.current + m.back_emf_constant * motor_speed;
+    Electrics { current: load.current, voltage, power: load.power(motor_speed), copper_loss: load.copper_loss }
 }
 
 #[cfg(test)]

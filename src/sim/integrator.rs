@@ -7,7 +7,7 @@
 //! shorter than `1e-9 h` (rounding of `t_end - t`) is folded into the last full step.
 //! The arithmetic is the same on every run, so results are deterministic to the bit.
 
-use super::state::{Rate, State};
+use super::state::{HeldInputs, Rate, State};
 use crate::robot::drive::MotorInputs;
 use crate::robot::system::RobotSystem;
 
@@ -31,7 +31,7 @@ pub struct Diverged {
 /// One RK4 step of length `h`. `None` if an evaluation failed (singular inertia).
 /// The kernel of [`rk4_step`] and [`advance`] (see [`crate::cpu`]).
 #[inline(always)]
-fn rk4(system: &RobotSystem, state: &State, inputs: &MotorInputs, h: f64) -> Option<State> {
+fn rk4(system: &RobotSystem, state: &State, inputs: &HeldInputs, h: f64) -> Option<State> {
     let (k1, _) = Rate::of(system, state, inputs)?;
     let (k2, _) = Rate::of(system, &state.advanced(0.5 * h, &k1), inputs)?;
     let (k3, _) = Rate::of(system, &state.advanced(0.5 * h, &k2), inputs)?;
@@ -42,7 +42,7 @@ fn rk4(system: &RobotSystem, state: &State, inputs: &MotorInputs, h: f64) -> Opt
 crate::cpu::multiversion! {
     /// One RK4 step of length `h`. `None` if an evaluation failed (singular inertia).
     pub fn rk4_step(system: &RobotSystem, state: &State, inputs: &MotorInputs, h: f64) -> Option<State> {
-        rk4(system, state, inputs, h)
+        rk4(system, state, &HeldInputs::new(system, inputs), h)
     }
 }
 
@@ -65,10 +65,11 @@ crate::cpu::multiversion! {
             });
         }
         let n = n as u64;
+        let held = HeldInputs::new(system, inputs);
         for k in 0..n {
             let t_k = t + k as f64 * h;
             let step = if k + 1 == n { t_end - t_k } else { h };
-            let next = rk4(system, state, inputs, step).ok_or_else(|| Diverged {
+            let next = rk4(system, state, &held, step).ok_or_else(|| Diverged {
                 time: t_k,
                 reason: "the inertia matrix is not positive definite".into(),
             })?;
@@ -120,7 +121,7 @@ mod tests {
             for j in 0..10 {
                 let t_j = t + j as f64 * h;
                 let step = if j == 9 { t_end - t_j } else { h };
-                baseline = rk4(&system, &baseline, &inputs, step).unwrap();
+                baseline = rk4(&system, &baseline, &HeldInputs::new(&system, &inputs), step).unwrap();
             }
             assert_eq!(format!("{dispatched:?}"), format!("{baseline:?}"), "at t = {} s", t + 0.01);
         }

@@ -1,7 +1,7 @@
 //! What the integrator carries from step to step.
 
 use crate::robot::drive::MotorInputs;
-use crate::robot::motor::electrics;
+use crate::robot::motor::CurrentLoad;
 use crate::robot::system::{Evaluation, RobotSystem};
 use crate::robot::{Vec6, N_JOINTS};
 
@@ -67,22 +67,41 @@ impl State {
     }
 }
 
-impl Rate {
-    /// The rate of change of `state` under `inputs`, with the evaluation it came from.
+/// The motor inputs, held constant over an integration call (zero-order hold), with
+/// what they set whatever the motion: the motor currents and their copper loss.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct HeldInputs {
+    pub motor: MotorInputs,
+    pub loads: [CurrentLoad; N_JOINTS],
+    /// Copper loss of the six motors (W).
+    pub copper_power: f64,
+}
+
+impl HeldInputs {
     #[inline(always)]
-    pub fn of(system: &RobotSystem, state: &State, inputs: &MotorInputs) -> Option<(Rate, Evaluation)> {
+    pub fn new(system: &RobotSystem, motor: &MotorInputs) -> Self {
+        let loads: [CurrentLoad; N_JOINTS] = std::array::from_fn(|i| CurrentLoad::new(&system.params.motors[i], motor.drive_torque[i]));
+        let copper_power = loads.iter().map(|l| l.copper_loss).sum();
+        HeldInputs { motor: *motor, loads, copper_power }
+    }
+}
+
+impl Rate {
+    /// The rate of change of `state` under `held` inputs, with the evaluation it came from.
+    #[inline(always)]
+    pub fn of(system: &RobotSystem, state: &State, held: &HeldInputs) -> Option<(Rate, Evaluation)> {
+        let inputs = &held.motor;
         let e = system.evaluate(&state.theta, &state.theta_dot, inputs)?;
         let mut drive_power = 0.0;
         let mut friction_power = 0.0;
-        let (mut electrical_power, mut copper_power) = (0.0, 0.0);
+        let mut electrical_power = 0.0;
         for i in 0..N_JOINTS {
             let w = e.drive.motor_speed[i];
             drive_power += inputs.drive_torque[i] * w;
             friction_power += (e.drive.friction[i] - inputs.friction_torque[i]) * w;
-            let el = electrics(&system.params.motors[i], inputs.drive_torque[i], w);
-            electrical_power += el.power;
-            copper_power += el.copper_loss;
+            electrical_power += held.loads[i].power(w);
         }
+        let copper_power = held.copper_power;
         let rate = Rate {
             theta: state.theta_dot,
             theta_dot: e.theta_ddot,

@@ -9,6 +9,7 @@ use fanuc_am100ib::robot::forward_dynamics::{forward_dynamics, forward_dynamics_
 use fanuc_am100ib::robot::joints::controller_to_physical;
 use fanuc_am100ib::robot::params::RobotParams;
 use fanuc_am100ib::robot::rnea::rnea;
+use fanuc_am100ib::robot::structure::StructureKind;
 use fanuc_am100ib::robot::system::RobotSystem;
 use fanuc_am100ib::robot::{DynamicModel, Mat6, Vec3, Vec6};
 use fanuc_am100ib::sim::{advance, State};
@@ -76,6 +77,28 @@ fn articulated_body_algorithm_equals_crba_and_ldlt() {
     let zero = Vec6::zeros();
     assert!(aba(&model, &zero, &zero, &zero).is_none());
     assert!(forward_dynamics_crba(&model, &zero, &zero, &zero).is_none());
+}
+
+/// The compilation for the AM100iB's known zeros (src/robot/structure.rs) skips only
+/// products that are exactly zero: forced onto the dense compilation, the same model
+/// gives the same numbers (equal as doubles; only the sign of an exact zero may differ).
+#[test]
+fn the_structure_specialized_algorithms_change_no_number() {
+    let mut params = RobotParams::default();
+    params.payload.mass = 6.0;
+    params.payload.com = Vec3::new(0.02, 0.0, 0.08);
+    for params in [RobotParams::default(), params] {
+        let sparse = DynamicModel::new(&params);
+        assert_eq!(sparse.structure, StructureKind::Am100ib);
+        let dense = DynamicModel { structure: StructureKind::Dense, ..sparse.clone() };
+        let mut rng = Lcg(21);
+        for _ in 0..500 {
+            let (q, qd, x) = (rng.vec6(3.0), rng.vec6(2.0), rng.vec6(50.0));
+            assert_eq!(forward_dynamics(&sparse, &q, &qd, &x), forward_dynamics(&dense, &q, &qd, &x));
+            assert_eq!(inverse_dynamics(&sparse, &q, &qd, &x), inverse_dynamics(&dense, &q, &qd, &x));
+            assert_eq!(mass_matrix(&sparse, &sparse.rotations(&q)), mass_matrix(&dense, &dense.rotations(&q)));
+        }
+    }
 }
 
 #[test]

@@ -7,12 +7,16 @@
 //! Composite inertias are kept as the six numbers of a symmetric tensor ([`Inertia`]) and
 //! turned about coordinate axes in closed form: this halves the cost of the algorithm
 //! against 3x3 matrix products (profiled with callgrind, `examples/profile_dynamics.rs`).
+//!
+//! Compiled for the known zeros of the joint origins ([`super::structure`]): with the
+//! AM100iB's, the shifts and the carried-down moments skip their products with zeros.
 
 use super::joints::JOINT_AXES;
 use super::dynamics::{DynamicModel, JointRotations};
 use super::joints::{Axis, AxisRotation};
 use super::unroll::unroll;
 use super::params::Inertia;
+use super::structure::{difference, product, sum, Am100ib, Dense, Sparse3, Structure, StructureKind};
 use super::{Mat6, Vec3, N_JOINTS};
 
 /// The algorithm's operations on a symmetric tensor (the six numbers of [`Inertia`]).
@@ -73,19 +77,28 @@ impl Composite {
     /// Shift of the reference point by p: `I' = I - [p][h] - [h][p] - m [p][p]` with
     /// `[a][b] = b a^T - (a.b) 1`, i.e. `I' = I + (2 p.h + m |p|^2) 1 - h p^T - p h^T - m p p^T`.
     #[inline(always)]
-    fn add_child(&mut self, child: &Composite, r: &AxisRotation, p: &Vec3) {
+    fn add_child(&mut self, child: &Composite, r: &AxisRotation, p: &Sparse3) {
         let h = r.apply(&child.first_moment);
         let m = child.mass;
         let i = child.inertia.rotated(r);
-        let a = 2.0 * p.dot(&h) + m * p.norm_squared();
-        let off = |u: usize, v: usize| -(h[u] * p[v] + p[u] * h[v]) - m * p[u] * p[v];
-        self.inertia.xx += i.xx + a + off(0, 0);
-        self.inertia.yy += i.yy + a + off(1, 1);
-        self.inertia.zz += i.zz + a + off(2, 2);
-        self.inertia.xy += i.xy + off(0, 1);
-        self.inertia.xz += i.xz + off(0, 2);
-        self.inertia.yz += i.yz + off(1, 2);
-        self.first_moment += h + p * m;
+        let h_s = Sparse3::dense(&h);
+        let (p_, h_) = (|u: usize| p.component(u), |u: usize| Some(h[u]));
+        let times = |factor: f64, a: Option<f64>| a.map(|a| factor * a);
+        // 2 p.h + m |p|^2 on the diagonal, and -(h_u p_v + p_u h_v) - m p_u p_v; a term
+        // that a known zero of p removes is None.
+        let a = sum(times(2.0, p.dot(&h_s)), times(m, p.dot(p)));
+        let off = |u: usize, v: usize| {
+            let cross_terms = sum(product(h_(u), p_(v)), product(p_(u), h_(v))).map(|x| -x);
+            difference(cross_terms, product(times(m, p_(u)), p_(v)))
+        };
+        let plus = |base: f64, terms: [Option<f64>; 2]| terms.into_iter().flatten().fold(base, |acc, t| acc + t);
+        self.inertia.xx += plus(i.xx, [a, off(0, 0)]);
+        self.inertia.yy += plus(i.yy, [a, off(1, 1)]);
+        self.inertia.zz += plus(i.zz, [a, off(2, 2)]);
+        self.inertia.xy += plus(i.xy, [off(0, 1), None]);
+        self.inertia.xz += plus(i.xz, [off(0, 2), None]);
+        self.inertia.yz += plus(i.yz, [off(1, 2), None]);
+        self.first_moment += p.scaled(m).added_to(&h);
         self.mass += m;
     }
 }
@@ -93,27 +106,37 @@ impl Composite {
 /// The arm's mass matrix (kg.m2) in physical joint coordinates, rotor inertia excluded.
 #[inline(always)]
 pub fn mass_matrix(model: &DynamicModel, rot: &JointRotations) -> Mat6 {
+    match model.structure {
+        StructureKind::Am100ib => mass_matrix_for::<Am100ib>(model, rot),
+        StructureKind::Dense => mass_matrix_for::<Dense>(model, rot),
+    }
+}
+
+/// [`mass_matrix`] for a model with the known zeros of `S`.
+#[inline(always)]
+fn mass_matrix_for<S: Structure>(model: &DynamicModel, rot: &JointRotations) -> Mat6 {
     let mut composite: [Composite; N_JOINTS] = std::array::from_fn(|i| {
         let b = &model.bodies[i];
         Composite { mass: b.mass, first_moment: b.first_moment, inertia: Inertia::from_matrix(&b.inertia) }
     });
     unroll!(i in [5, 4, 3, 2, 1] {
         let child = composite[i];
-        composite[i - 1].add_child(&child, &rot.joint(i), &model.offsets[i]);
+        let p = Sparse3::known(S::OFFSETS[i], &model.offsets[i]);
+        composite[i - 1].add_child(&child, &rot.joint(i), &p);
     });
     let mut m = Mat6::zeros();
     unroll!(j in [0, 1, 2, 3, 4, 5] {
         let (k, sign) = (JOINT_AXES[j].index(), JOINT_AXES[j].sign);
-        let axis = JOINT_AXES[j].unit_vector();
         let c = &composite[j];
-        let mut f = axis.cross(&c.first_moment);
+        let mut f = Sparse3::axis(k, sign).cross(&Sparse3::dense(&c.first_moment)).to_vec3();
         let mut n = c.inertia.column(k) * sign;
         m[(j, j)] = sign * n[k];
         unroll!(i in [4, 3, 2, 1, 0] {
             if i < j {
                 let r = &rot.joint(i + 1);
                 f = r.apply(&f);
-                n = r.apply(&n) + model.offsets[i + 1].cross(&f);
+                let p = Sparse3::known(S::OFFSETS[i + 1], &model.offsets[i + 1]);
+                n = p.cross(&Sparse3::dense(&f)).added_to(&r.apply(&n));
                 let value = JOINT_AXES[i].sign * n[JOINT_AXES[i].index()];
                 m[(i, j)] = value;
                 m[(j, i)] = value;

@@ -8,6 +8,7 @@
 use super::joints::{AxisRotation, JOINT_AXES};
 use super::kinematics::FLANGE_ROTATION;
 use super::params::{Inertial, RobotParams};
+use super::structure::StructureKind;
 use super::{Mat3, Vec3, Vec6, N_JOINTS};
 
 /// Mass properties of one link about its frame origin, in its frame.
@@ -54,6 +55,9 @@ pub struct DynamicModel {
     pub armature: Vec6,
     /// Gravitational acceleration in WORLD (m/s2).
     pub gravity: Vec3,
+    /// Which known zeros `offsets` and `bodies` have, i.e. which compilation of the
+    /// algorithms runs ([`super::structure`]).
+    pub structure: StructureKind,
 }
 
 /// The rotation of each link frame relative to its parent for one set of joint angles;
@@ -87,6 +91,7 @@ impl DynamicModel {
         bodies[N_JOINTS - 1] = bodies[N_JOINTS - 1].merged(&payload);
         DynamicModel {
             offsets: params.joint_origins,
+            structure: StructureKind::of(&params.joint_origins, &bodies),
             bodies,
             armature: Vec6::from_fn(|i, _| {
                 let d = &params.drives[i];

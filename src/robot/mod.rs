@@ -23,6 +23,7 @@ pub mod ldlt;
 pub mod motor;
 pub mod params;
 pub mod rnea;
+pub mod structure;
 pub mod system;
 mod unroll;
 pub mod urdf;

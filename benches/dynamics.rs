@@ -11,7 +11,6 @@ use fanuc_am100ib::robot::drive::{drive_state, MotorInputs};
 use fanuc_am100ib::robot::forward_dynamics::{forward_dynamics, forward_dynamics_crba, inverse_dynamics};
 use fanuc_am100ib::robot::ldlt::ldlt_solve;
 use fanuc_am100ib::robot::rnea::rnea;
-use fanuc_am100ib::robot::structure::StructureKind;
 use fanuc_am100ib::robot::system::RobotSystem;
 use fanuc_am100ib::robot::{RobotParams, Vec6};
 use fanuc_am100ib::sim::{advance, rk4_step, State};
@@ -53,7 +52,7 @@ fn bench(c: &mut Criterion) {
     // The same robot on the dense compilation, as for a parameter set that breaks the
     // AM100iB's known zeros (src/robot/structure.rs).
     let mut dense = RobotSystem::new(RobotParams::default());
-    dense.model.structure = StructureKind::Dense;
+    dense.model = dense.model.clone().with_dense_structure();
     c.bench_function("forward_dynamics_dense", |b| b.iter(|| forward_dynamics(&dense.model, black_box(&q), black_box(&qd), black_box(&tau))));
     c.bench_function("inverse_dynamics_dense", |b| b.iter(|| inverse_dynamics(&dense.model, black_box(&q), black_box(&qd), black_box(&qdd))));
     c.bench_function("rk4_step_dense", |b| b.iter(|| rk4_step(&dense, black_box(&state), &inputs, 1e-3)));

@@ -19,8 +19,11 @@ fn the_environment_can_force_the_baseline_code_path() {
         if let Some(v) = value {
             child.env(CODE_PATH_VARIABLE, v);
         }
-        let status = child.status().unwrap();
-        assert!(status.success(), "{CODE_PATH_VARIABLE}={value:?}: the child saw another code path");
+        let output = child.output().unwrap();
+        let stdout = String::from_utf8_lossy(&output.stdout);
+        assert!(output.status.success(), "{CODE_PATH_VARIABLE}={value:?}: the child saw another code path\n{stdout}");
+        // A renamed test would match no filter and pass with nothing run.
+        assert!(stdout.contains("1 passed"), "the child ran no test:\n{stdout}");
     };
     run_child(Some("baseline"), false);
     #[cfg(target_arch = "x86_64")]

@@ -89,8 +89,8 @@ fn the_structure_specialized_algorithms_change_no_number() {
     params.payload.com = Vec3::new(0.02, 0.0, 0.08);
     for params in [RobotParams::default(), params] {
         let sparse = DynamicModel::new(&params);
-        assert_eq!(sparse.structure, StructureKind::Am100ib);
-        let dense = DynamicModel { structure: StructureKind::Dense, ..sparse.clone() };
+        assert_eq!(sparse.structure(), StructureKind::Am100ib);
+        let dense = sparse.clone().with_dense_structure();
         let mut rng = Lcg(21);
         for _ in 0..500 {
             let (q, qd, x) = (rng.vec6(3.0), rng.vec6(2.0), rng.vec6(50.0));

@@ -6,12 +6,14 @@
 //! a `sin` and a `cos` call) and 113 ns for the six `tanh`. The functions here are
 //! straight-line code over an array of lanes (a branch-free range reduction, polynomials
 //! by Estrin's scheme, the quadrant and sign chosen by bit masks), which LLVM turns into
-//! packed SSE2 or AVX instructions: about 50 ns for each of the two (criterion,
-//! `benches/dynamics.rs`, `joint_rotations` and `drive_state`).
+//! packed SSE2 or AVX instructions (criterion, `benches/dynamics.rs`, baseline
+//! compilation: `joint_rotations` 86 -> 52 ns, `drive_state`, which is mostly the six
+//! `tanh`, 147 -> 53 ns).
 //!
 //! Being our own code rather than the platform's libm, they also give the same bits on
-//! every platform. Accuracy (tests in each file): `sin_cos` within 1 ulp of glibc's,
-//! `tanh` within 2.1 ulp of the exact value.
+//! every platform, for finite arguments (and for angles below 1e5 rad: larger ones take
+//! the platform's `sin_cos`). Accuracy (tests in each file): `sin_cos` within 1 ulp of
+//! glibc's, `tanh` within about 2.5 ulp of the exact value (worst found: 2.52).
 
 mod sin_cos;
 mod tanh;

@@ -9,8 +9,10 @@
 //!   keeps the relative accuracy of the small `E` (the first form would round it away).
 //!
 //! The sign of `x` is copied back, and `|x|` is clamped at 20, where `tanh` rounds to 1.
-//! Accuracy, checked offline against mpmath at 200 bits on 60 000 arguments: within
-//! 2.1 ulp of the exact value (glibc's `tanh`, for comparison: 2.0 ulp).
+//! Accuracy, checked offline against mpmath on some 310 000 arguments (most in
+//! [0.12, 0.75], where the error peaks) and against glibc on 3 million: the worst error
+//! found is 2.52 ulp, at x = 0.2038681427737492 (in the test's table); no bound is
+//! proven. glibc's `tanh`, for comparison, reaches 2.0 ulp.
 
 use super::round_to_integer;
 
@@ -39,8 +41,8 @@ const INV_FACTORIALS: [f64; 12] = [
 
 /// `sum_n r^n / (n + 2)!` for n = 0..=11, by Estrin's scheme: the pairs `c_n + r c_n+1`
 /// and their combinations by `r^2`, `r^4`, `r^8` are independent of each other, so the
-/// chain of dependent operations is four levels deep instead of Horner's twelve (this is
-/// a latency-bound part of every evaluation: 105 -> 74 ns for six lanes).
+/// chain of dependent operations is four levels deep instead of Horner's twelve (six
+/// lanes, each call waiting for the one before: 105 -> 74 ns).
 #[inline(always)]
 fn series(r: f64) -> f64 {
     let c = &INV_FACTORIALS;
@@ -96,9 +98,11 @@ mod tests {
         worst
     }
 
-    /// `(x, tanh x)` correctly rounded, from mpmath at 200 bits: the arguments where this
-    /// implementation came out worst among 84 random ones, and a spread of the others.
-    const CORRECTLY_ROUNDED: [(f64, f64); 39] = [
+    /// `(x, tanh x)` correctly rounded, from mpmath at 200 bits: the worst argument of the
+    /// offline search (module doc), the arguments where this implementation came out
+    /// worst among 84 random ones, and a spread of the others.
+    const CORRECTLY_ROUNDED: [(f64, f64); 40] = [
+        (0.2038681427737492, 0.2010899171628481),
     (5.86691315097834e-12, 5.86691315097834e-12),
     (9.950459738004773e-12, 9.950459738004773e-12),
     (1.4463693278199023e-05, 1.4463693277190428e-05),
@@ -141,25 +145,25 @@ mod tests {
     ];
 
     #[test]
-    fn within_two_ulp_of_the_correctly_rounded_value() {
-        // Error at most 2.1 ulp (module doc), the reference itself within 0.5 ulp.
+    fn within_three_ulp_of_the_correctly_rounded_value() {
+        // Errors up to 2.52 ulp found (module doc), the reference within 0.5 ulp.
         for (x, reference) in CORRECTLY_ROUNDED {
             let t = tanh(&[x, -x]);
-            assert!(ulps(t[0], reference) <= 2, "tanh({x}) = {} against {reference}", t[0]);
+            assert!(ulps(t[0], reference) <= 3, "tanh({x}) = {} against {reference}", t[0]);
             assert_eq!(t[1], -t[0]);
         }
     }
 
     #[test]
-    fn within_four_ulp_of_libm_from_tiny_to_saturated_arguments() {
-        // Both are within about 2 ulp of the exact value (ours 2.1, glibc 2.0): at most 4
-        // apart. Linear over [-25, 25] (through the saturation), logarithmic from 1e-300.
+    fn within_five_ulp_of_libm_from_tiny_to_saturated_arguments() {
+        // Ours within about 2.5 ulp of the exact value (module doc), glibc's within 2.0:
+        // at most 5 apart (3 seen). Linear over [-25, 25] (through the saturation), logarithmic from 1e-300.
         let linear: Vec<f64> = (0..600_000).map(|i| -25.0 + i as f64 * 50.0 / 600_000.0).collect();
-        assert!(worst_error_against_libm(&linear) <= 4);
+        assert!(worst_error_against_libm(&linear) <= 5);
         let log: Vec<f64> = (0..300_000).map(|i| 10f64.powf(-300.0 + i as f64 * 301.3 / 300_000.0)).collect();
-        assert!(worst_error_against_libm(&log) <= 4);
+        assert!(worst_error_against_libm(&log) <= 5);
         let negative_log: Vec<f64> = log.iter().map(|v| -v).collect();
-        assert!(worst_error_against_libm(&negative_log) <= 4);
+        assert!(worst_error_against_libm(&negative_log) <= 5);
     }
 
     #[test]

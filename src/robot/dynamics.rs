@@ -56,8 +56,9 @@ pub struct DynamicModel {
     /// Gravitational acceleration in WORLD (m/s2).
     pub gravity: Vec3,
     /// Which known zeros `offsets` and `bodies` have, i.e. which compilation of the
-    /// algorithms runs ([`super::structure`]).
-    pub structure: StructureKind,
+    /// algorithms runs ([`super::structure`]). Not public: set by [`DynamicModel::new`] from
+    /// the numbers it checked (changing `offsets` or `bodies` afterwards is not supported).
+    pub(super) structure: StructureKind,
 }
 
 /// The rotation of each link frame relative to its parent for one set of joint angles;
@@ -99,6 +100,18 @@ impl DynamicModel {
             }),
             gravity: params.gravity,
         }
+    }
+
+    /// Which compilation of the algorithms this model runs.
+    pub fn structure(&self) -> StructureKind {
+        self.structure
+    }
+
+    /// The same model on the [`Dense`](super::structure::Dense) compilation, which is
+    /// right for any numbers (for comparisons and benchmarks).
+    pub fn with_dense_structure(mut self) -> Self {
+        self.structure = StructureKind::Dense;
+        self
     }
 
     /// Joint rotations for physical angles `theta` (rad).

@@ -66,6 +66,7 @@ crate::cpu::multiversion! {
 mod tests {
     use super::*;
     use crate::robot::params::RobotParams;
+    use crate::robot::structure::StructureKind;
 
     /// The entry points run the AVX2 compilation on a CPU that has it; the kernels called
     /// from this (baseline) test function run the baseline one. Equal to the bit.
@@ -74,10 +75,11 @@ mod tests {
         if !crate::cpu::runs_avx2_code_path() {
             eprintln!("this CPU has no AVX2: both sides run the baseline compilation");
         }
-        let mut params = RobotParams::default();
-        params.payload.mass = 6.0;
-        params.payload.com = crate::robot::Vec3::new(0.02, -0.03, 0.08);
-        let model = DynamicModel::new(&params);
+        // The default robot (AM100iB structure) and one with a payload off the flange's
+        // xz-plane (dense structure): both compilations of both.
+        let mut off_plane = RobotParams::default();
+        off_plane.payload.mass = 6.0;
+        off_plane.payload.com = crate::robot::Vec3::new(0.02, -0.03, 0.08);
         let mut seed = 7u64;
         let mut random = |scale: f64| {
             Vec6::from_fn(|_, _| {
@@ -85,13 +87,17 @@ mod tests {
                 ((seed >> 11) as f64 / (1u64 << 53) as f64 * 2.0 - 1.0) * scale
             })
         };
-        for _ in 0..2000 {
-            let (theta, theta_dot, tau) = (random(4.0), random(3.0), random(500.0));
-            let accel = forward_dynamics(&model, &theta, &theta_dot, &tau).unwrap();
-            assert_eq!(accel.map(f64::to_bits), forward_dynamics_crba(&model, &theta, &theta_dot, &tau).unwrap().map(f64::to_bits));
-            let rot = model.rotations(&theta);
-            let baseline = rnea(&model, &rot, &theta_dot, &accel, &model.gravity) + model.armature.component_mul(&accel);
-            assert_eq!(inverse_dynamics(&model, &theta, &theta_dot, &accel).map(f64::to_bits), baseline.map(f64::to_bits));
+        for (params, structure) in [(RobotParams::default(), StructureKind::Am100ib), (off_plane, StructureKind::Dense)] {
+            let model = DynamicModel::new(&params);
+            assert_eq!(model.structure(), structure);
+            for _ in 0..1000 {
+                let (theta, theta_dot, tau) = (random(4.0), random(3.0), random(500.0));
+                let accel = forward_dynamics(&model, &theta, &theta_dot, &tau).unwrap();
+                assert_eq!(accel.map(f64::to_bits), forward_dynamics_crba(&model, &theta, &theta_dot, &tau).unwrap().map(f64::to_bits));
+                let rot = model.rotations(&theta);
+                let baseline = rnea(&model, &rot, &theta_dot, &accel, &model.gravity) + model.armature.component_mul(&accel);
+                assert_eq!(inverse_dynamics(&model, &theta, &theta_dot, &accel).map(f64::to_bits), baseline.map(f64::to_bits));
+            }
         }
     }
 }

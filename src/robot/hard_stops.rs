@@ -42,7 +42,8 @@ pub fn stop_torques(params: &RobotParams, theta: &Vec6, theta_dot: &Vec6) -> Vec
     }
     let j = physical_to_controller(theta);
     let jd = physical_to_controller(theta_dot);
-    // A plain loop: `Vec6::from_fn` stayed a call to a function compiled for the baseline.
+    // A plain loop: `Vec6::from_fn` with this closure stayed a call to a function compiled
+    // for the baseline, outside the AVX2 compilation (seen in the disassembly).
     let mut on_controller = Vec6::zeros();
     for i in 0..N_JOINTS {
         on_controller[i] = stop_torque(&params.limits[i], j[i], jd[i]);

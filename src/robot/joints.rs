@@ -58,13 +58,6 @@ impl JointAxis {
         }
     }
 
-    /// [`JointAxis::rotation`] as an [`AxisRotation`].
-    #[inline]
-    pub fn axis_rotation(&self, theta: f64) -> AxisRotation {
-        let (sin, cos) = (self.sign * theta).sin_cos();
-        AxisRotation { axis: self.axis, sin, cos }
-    }
-
     /// Rotation of the child frame relative to the parent frame for a physical joint
     /// angle `theta` (rad): a rotation by `sign * theta` about the axis.
     #[inline]
@@ -99,14 +92,6 @@ impl AxisRotation {
     #[inline(always)]
     pub fn apply_inverse(&self, v: &Vec3) -> Vec3 {
         self.turn(v, -self.sin)
-    }
-
-    /// `R M R^T` of a symmetric matrix `m`.
-    #[inline(always)]
-    pub fn conjugate_symmetric(&self, m: &Mat3) -> Mat3 {
-        let rm = Mat3::from_columns(&[self.apply(&m.column(0).into()), self.apply(&m.column(1).into()), self.apply(&m.column(2).into())]);
-        let t = rm.transpose();
-        Mat3::from_columns(&[self.apply(&t.column(0).into()), self.apply(&t.column(1).into()), self.apply(&t.column(2).into())])
     }
 
     /// Rotation by the angle whose sine is `s` (the cosine is `self.cos`) about the axis:
@@ -177,13 +162,12 @@ mod tests {
     #[test]
     fn axis_rotation_equals_the_matrix() {
         let v = Vec3::new(0.3, -1.2, 0.7);
-        let m = Mat3::new(2.0, 0.1, -0.3, 0.1, 1.5, 0.2, -0.3, 0.2, 1.1);
         for a in JOINT_AXES {
             let r = a.rotation(0.8);
-            let fast = a.axis_rotation(0.8);
+            let (sin, cos) = (a.sign * 0.8f64).sin_cos();
+            let fast = AxisRotation { axis: a.axis, sin, cos };
             assert!((fast.apply(&v) - r * v).norm() < 1e-15);
             assert!((fast.apply_inverse(&v) - r.transpose() * v).norm() < 1e-15);
-            assert!((fast.conjugate_symmetric(&m) - r * m * r.transpose()).norm() < 1e-14);
         }
     }
 

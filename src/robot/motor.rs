@@ -33,7 +33,8 @@ pub struct Electrics {
     pub current: f64,
     /// V
     pub voltage: f64,
-    /// Electrical power drawn, `u i` (W).
+    /// Electrical power drawn, `u i` (W), computed as `R i^2 + Ke i w` (the same value;
+    /// the integrator adds up the same two terms).
     pub power: f64,
     /// Copper loss `R i^2` (W).
     pub copper_loss: f64,

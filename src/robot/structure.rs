@@ -14,7 +14,8 @@
 //! checks which structure a parameter set has ([`StructureKind`]); one that breaks a
 //! zero (a payload off the flange's xz-plane, a joint origin moved off its axis) runs
 //! the [`Dense`] compilation, which multiplies everything. Both give the same numbers
-//! (the skipped products are exact zeros; tests compare them).
+//! for finite states (the skipped products are exact zeros, so at most the sign of an
+//! exact zero differs; tests compare them).
 
 use super::dynamics::Body;
 use super::{Mat3, Vec3, N_JOINTS};
@@ -42,18 +43,19 @@ impl Structure for Dense {
 }
 
 /// The AM100iB's construction: joint origins on one axis each (J2 along x, J3 and J4
-/// along z, J5 and J6 along x; J1 at the WORLD origin), centres of mass in the xz-plane.
+/// along z, J5 and J6 along x), centres of mass in the xz-plane. J1's origin may be
+/// anywhere (a pedestal): the base does not move, so the algorithms never multiply by it.
 pub struct Am100ib;
 
 const X: [bool; 3] = [true, false, false];
 const Z: [bool; 3] = [false, false, true];
 const XZ: [bool; 3] = [true, false, true];
-const NONE: [bool; 3] = [false, false, false];
+const ANY: [bool; 3] = [true, true, true];
 /// Of the products (xy, xz, yz): xz only.
 const XZ_PRODUCT: [bool; 3] = [false, true, false];
 
 impl Structure for Am100ib {
-    const OFFSETS: Pattern = [NONE, X, Z, Z, X, X];
+    const OFFSETS: Pattern = [ANY, X, Z, Z, X, X];
     const FIRST_MOMENTS: Pattern = [XZ; N_JOINTS];
     const PRODUCTS: Pattern = [XZ_PRODUCT; N_JOINTS];
 }
@@ -240,6 +242,31 @@ mod tests {
         assert_eq!(DynamicModel::new(&params).structure, StructureKind::Dense);
         let mut params = RobotParams::default();
         params.joint_origins[4].y = 0.01;
+        assert_eq!(DynamicModel::new(&params).structure, StructureKind::Dense);
+        // J1's origin is never multiplied (the base does not move): a pedestal keeps it.
+        let mut params = RobotParams::default();
+        params.joint_origins[0] = Vec3::new(0.1, -0.2, 0.5);
+        assert_eq!(DynamicModel::new(&params).structure, StructureKind::Am100ib);
+        // A payload product of inertia in the flange's xy or yz plane becomes a yz or xy
+        // product of link 6 (FLANGE_ROTATION); xz stays xz.
+        use crate::robot::params::Inertia;
+        let product_xy = |i: &mut Inertia| i.xy = 0.001;
+        let product_xz = |i: &mut Inertia| i.xz = 0.001;
+        let product_yz = |i: &mut Inertia| i.yz = 0.001;
+        let cases: [(&str, &dyn Fn(&mut Inertia), StructureKind); 3] =
+            [("xy", &product_xy, StructureKind::Dense), ("xz", &product_xz, StructureKind::Am100ib), ("yz", &product_yz, StructureKind::Dense)];
+        for (name, set, expected) in cases {
+            let mut params = RobotParams::default();
+            params.payload.mass = 2.0;
+            params.payload.inertia = Inertia::solid_box(2.0, [0.1, 0.1, 0.1]);
+            set(&mut params.payload.inertia);
+            assert_eq!(DynamicModel::new(&params).structure, expected, "payload product {name}");
+        }
+        // Signed zeros are zeros; a NaN is not.
+        let mut params = RobotParams::default();
+        params.links[2].com.y = -0.0;
+        assert_eq!(DynamicModel::new(&params).structure, StructureKind::Am100ib);
+        params.links[2].com.y = f64::NAN;
         assert_eq!(DynamicModel::new(&params).structure, StructureKind::Dense);
     }
 }

@@ -6,7 +6,7 @@
 
 use criterion::{black_box, criterion_group, criterion_main, Criterion};
 use fanuc_am100ib::robot::aba::aba;
-use fanuc_am100ib::robot::crba::mass_matrix;
+use fanuc_am100ib::robot::crba::{joint_inertia, mass_matrix};
 use fanuc_am100ib::robot::drive::{drive_state, MotorInputs};
 use fanuc_am100ib::robot::forward_dynamics::{forward_dynamics, forward_dynamics_crba, inverse_dynamics};
 use fanuc_am100ib::robot::ldlt::ldlt_solve;
@@ -34,7 +34,7 @@ fn bench(c: &mut Criterion) {
     });
     c.bench_function("mass_matrix_with_rotations", |b| b.iter(|| mass_matrix(model, &model.rotations(black_box(&q)))));
     c.bench_function("joint_rotations", |b| b.iter(|| model.rotations(black_box(&q))));
-    let m = mass_matrix(model, &model.rotations(&q)) + fanuc_am100ib::robot::Mat6::from_diagonal(&model.armature);
+    let m = joint_inertia(model, &model.rotations(&q));
     c.bench_function("ldlt_solve", |b| b.iter(|| ldlt_solve(black_box(&m), black_box(&tau))));
     let state = State::at_rest(q, qd);
     let inputs = MotorInputs { drive_torque: Vec6::repeat(0.5), friction_torque: Vec6::zeros() };

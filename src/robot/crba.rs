@@ -103,6 +103,17 @@ impl Composite {
     }
 }
 
+/// The joint-space inertia of arm and rotors (kg.m2): the mass matrix with the
+/// reflected rotor inertia `N^2 Jm` added on the diagonal.
+#[inline(always)]
+pub fn joint_inertia(model: &DynamicModel, rot: &JointRotations) -> Mat6 {
+    let mut m = mass_matrix(model, rot);
+    for i in 0..N_JOINTS {
+        m[(i, i)] += model.armature[i];
+    }
+    m
+}
+
 /// The arm's mass matrix (kg.m2) in physical joint coordinates, rotor inertia excluded.
 #[inline(always)]
 pub fn mass_matrix(model: &DynamicModel, rot: &JointRotations) -> Mat6 {

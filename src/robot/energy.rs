@@ -1,15 +1,15 @@
 //! Mechanical energy of the robot: kinetic (links, payload and rotors) and
 //! gravitational potential, the zero of potential energy at the WORLD origin.
 
-use super::crba::mass_matrix;
+use super::crba::joint_inertia;
 use super::dynamics::DynamicModel;
 use super::kinematics::link_poses;
 use super::params::RobotParams;
-use super::{Mat6, Vec6, N_JOINTS};
+use super::{Vec6, N_JOINTS};
 
 /// Kinetic energy (J) of links, payload and motor rotors, physical angles and speeds.
 pub fn kinetic_energy(model: &DynamicModel, theta: &Vec6, theta_dot: &Vec6) -> f64 {
-    let m = mass_matrix(model, &model.rotations(theta)) + Mat6::from_diagonal(&model.armature);
+    let m = joint_inertia(model, &model.rotations(theta));
     0.5 * theta_dot.dot(&(m * theta_dot))
 }
 

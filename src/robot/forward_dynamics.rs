@@ -25,7 +25,7 @@
 //! the known zeros of [`super::structure`], which the CRBA path now exploits, nor the
 //! AVX2 compilation: it stays as a cross-check.
 
-use super::crba::mass_matrix;
+use super::crba::joint_inertia;
 use super::dynamics::DynamicModel;
 use super::rnea::rnea;
 use super::ldlt::ldlt_solve;
@@ -46,11 +46,7 @@ crate::cpu::multiversion! {
 pub fn forward_dynamics_crba(model: &DynamicModel, theta: &Vec6, theta_dot: &Vec6, tau: &Vec6) -> Option<Vec6> {
     let rot = model.rotations(theta);
     let bias = rnea(model, &rot, theta_dot, &Vec6::zeros(), &model.gravity);
-    let mut inertia = mass_matrix(model, &rot);
-    for i in 0..6 {
-        inertia[(i, i)] += model.armature[i];
-    }
-    ldlt_solve(&inertia, &(tau - bias))
+    ldlt_solve(&joint_inertia(model, &rot), &(tau - bias))
 }
 
 crate::cpu::multiversion! {

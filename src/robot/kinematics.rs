@@ -101,21 +101,29 @@ pub fn link_poses(params: &RobotParams, theta: &Vec6) -> [Pose; N_JOINTS] {
 
 /// Flange pose in WORLD (physical angles).
 pub fn flange_pose(params: &RobotParams, theta: &Vec6) -> Pose {
-    let link6 = link_poses(params, theta)[N_JOINTS - 1];
-    Pose { rotation: link6.rotation * FLANGE_ROTATION, position: link6.position }
+    flange_of(&link_poses(params, theta)[N_JOINTS - 1])
 }
 
 /// Tool frame pose in WORLD (physical angles).
 pub fn tcp_pose(params: &RobotParams, theta: &Vec6) -> Pose {
-    let flange = flange_pose(params, theta);
-    flange.compose(&rotation_from_wpr(&params.tool.wpr), &params.tool.offset)
+    tcp_of(params, &link_poses(params, theta)[N_JOINTS - 1])
+}
+
+/// The flange frame of a link-6 pose.
+fn flange_of(link6: &Pose) -> Pose {
+    Pose { rotation: link6.rotation * FLANGE_ROTATION, position: link6.position }
+}
+
+/// The tool frame of a link-6 pose.
+fn tcp_of(params: &RobotParams, link6: &Pose) -> Pose {
+    flange_of(link6).compose(&rotation_from_wpr(&params.tool.wpr), &params.tool.offset)
 }
 
 /// TCP linear velocity (m/s) and tool angular velocity (rad/s) in WORLD, from
 /// physical angles and speeds.
 pub fn tcp_velocity(params: &RobotParams, theta: &Vec6, theta_dot: &Vec6) -> (Vec3, Vec3) {
     let links = link_poses(params, theta);
-    let tcp = tcp_pose(params, theta).position;
+    let tcp = tcp_of(params, &links[N_JOINTS - 1]).position;
     let mut v = Vec3::zeros();
     let mut w = Vec3::zeros();
     for i in 0..N_JOINTS {

@@ -11,7 +11,7 @@
 //! part changes with the pose, the rotor part, which dominates every axis with the
 //! default parameters, does not.
 
-use crate::robot::crba::mass_matrix;
+use crate::robot::crba::joint_inertia;
 use crate::robot::joints::controller_to_physical;
 use crate::robot::system::RobotSystem;
 use crate::robot::{Vec6, N_JOINTS};
@@ -31,10 +31,10 @@ pub struct StiffestMode {
 /// The stiffest mode of `system` around the start pose (controller angles, rad).
 pub fn stiffest_mode(system: &RobotSystem, start_angles: &Vec6) -> StiffestMode {
     let p = &system.params;
-    let m = mass_matrix(&system.model, &system.model.rotations(&controller_to_physical(start_angles)));
+    let m = joint_inertia(&system.model, &system.model.rotations(&controller_to_physical(start_angles)));
     let mut stiffest = StiffestMode { rate: 0.0, joint: 0, what: "friction" };
     for i in 0..N_JOINTS {
-        let inertia = system.model.armature[i] + m[(i, i)];
+        let inertia = m[(i, i)];
         let d = &p.drives[i];
         let n2 = d.ratio * d.ratio;
         let mut consider = |rate: f64, what: &'static str| {

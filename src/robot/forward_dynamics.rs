@@ -63,6 +63,7 @@ mod tests {
     use super::*;
     use crate::robot::params::RobotParams;
     use crate::robot::structure::StructureKind;
+    use crate::robot::test_support::pseudo_random_vec6;
 
     /// The entry points run the AVX2 compilation on a CPU that has it; the kernels called
     /// from this (baseline) test function run the baseline one. Equal to the bit.
@@ -77,12 +78,7 @@ mod tests {
         off_plane.payload.mass = 6.0;
         off_plane.payload.com = crate::robot::Vec3::new(0.02, -0.03, 0.08);
         let mut seed = 7u64;
-        let mut random = |scale: f64| {
-            Vec6::from_fn(|_, _| {
-                seed = seed.wrapping_mul(6364136223846793005).wrapping_add(1442695040888963407);
-                ((seed >> 11) as f64 / (1u64 << 53) as f64 * 2.0 - 1.0) * scale
-            })
-        };
+        let mut random = |scale: f64| pseudo_random_vec6(&mut seed, scale);
         for (params, structure) in [(RobotParams::default(), StructureKind::Am100ib), (off_plane, StructureKind::Dense)] {
             let model = DynamicModel::new(&params);
             assert_eq!(model.structure(), structure);

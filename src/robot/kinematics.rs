@@ -169,12 +169,9 @@ mod tests {
     use super::*;
     use crate::robot::joints::controller_to_physical;
 
+    /// Angles in [-3, 3) rad, one set per seed.
     fn pseudo_random_angles(seed: u64) -> Vec6 {
-        let mut s = seed;
-        Vec6::from_fn(|_, _| {
-            s = s.wrapping_mul(6364136223846793005).wrapping_add(1442695040888963407);
-            ((s >> 11) as f64 / (1u64 << 53) as f64 - 0.5) * 6.0
-        })
+        crate::robot::test_support::pseudo_random_vec6(&mut { seed }, 3.0)
     }
 
     #[test]

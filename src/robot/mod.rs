@@ -38,3 +38,17 @@ pub type Vec3 = nalgebra::Vector3<f64>;
 pub type Mat3 = nalgebra::Matrix3<f64>;
 pub type Vec6 = nalgebra::Vector6<f64>;
 pub type Mat6 = nalgebra::Matrix6<f64>;
+
+/// Deterministic pseudo-random test inputs, shared by the unit tests of the algorithms.
+#[cfg(test)]
+pub(crate) mod test_support {
+    use super::Vec6;
+
+    /// Six numbers in `[-scale, scale)` from a 64-bit LCG advanced in place.
+    pub(crate) fn pseudo_random_vec6(seed: &mut u64, scale: f64) -> Vec6 {
+        Vec6::from_fn(|_, _| {
+            *seed = seed.wrapping_mul(6364136223846793005).wrapping_add(1442695040888963407);
+            ((*seed >> 11) as f64 / (1u64 << 53) as f64 * 2.0 - 1.0) * scale
+        })
+    }
+}

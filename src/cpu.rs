@@ -20,15 +20,13 @@
 //! compilations are the same Rust code, so a memory check of one holds for the other.
 //!
 //! # Entry points and kernels
-//! [`multiversion!`] wraps an entry point (`forward_dynamics`, `inverse_dynamics`). What
-//! the entry point calls must be inlined into it to be part of the AVX2 compilation, so
-//! the algorithms it is built from are `#[inline(always)]` kernels, and entry points
-//! never call each other (a nested entry point would be compiled apart, for the
-//! baseline). Calling a kernel directly, as the tests do, gives the baseline compilation.
-//!
-//! The integrator (`sim::integrator`) chooses differently: its one evaluation of the
-//! rates is compiled twice as functions of their own, not inlined, which the four RK4
-//! stages call, so that the stage's code stays in the instruction cache.
+//! [`multiversion!`] wraps an entry point (`forward_dynamics`, `inverse_dynamics`, and
+//! the integrator's `rate`, which the four RK4 stages call and which is not inlined so
+//! that its code stays in the instruction cache). What the entry point calls must be
+//! inlined into it to be part of the AVX2 compilation, so the algorithms it is built
+//! from are `#[inline(always)]` kernels, and entry points never call each other inside
+//! their bodies (a nested entry point would be compiled apart). Calling a kernel
+//! directly, as the tests do, gives the baseline compilation.
 
 /// Defines a function whose body is compiled twice, for the baseline and for AVX2, and
 /// runs the AVX2 compilation when the CPU has it (on x86-64; elsewhere the body alone).

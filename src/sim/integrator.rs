@@ -28,72 +28,40 @@ pub struct Diverged {
     pub reason: String,
 }
 
-/// Which compilation evaluates the rates (see [`crate::cpu`]).
-///
-/// The evaluation is a function of its own, not inlined, called by the four RK4 stages:
-/// written out four times inside one step (as when everything was inlined), a step was
-/// about 60 KB of straight-line code, more than the 32 KB L1 instruction cache, fetched
-/// again at every step; its speed then changed by 20 % with where the linker put it.
-trait RateCode {
-    fn rate(system: &RobotSystem, state: &State, held: &HeldInputs) -> Option<Rate>;
-}
-
-/// The baseline compilation.
-struct BaselineRates;
-
-/// The AVX2 compilation: use only where [`crate::cpu::runs_avx2_code_path`] holds.
-#[cfg(target_arch = "x86_64")]
-struct Avx2Rates;
-
-impl RateCode for BaselineRates {
-    #[inline(always)]
+crate::cpu::multiversion! {
+    /// The rates of `state` under `held`: one evaluation of the equations of motion.
+    ///
+    /// Not inlined: the four RK4 stages call this same code, which stays in the
+    /// instruction cache. Written out four times inside one step (as when everything was
+    /// inlined), a step was about 60 KB of straight-line code, more than the 32 KB L1
+    /// instruction cache, fetched again at every step; its speed then changed by 20 %
+    /// with where the linker put it.
+    #[inline(never)]
     fn rate(system: &RobotSystem, state: &State, held: &HeldInputs) -> Option<Rate> {
-        #[inline(never)]
-        fn rate_baseline(system: &RobotSystem, state: &State, held: &HeldInputs) -> Option<Rate> {
-            Rate::of(system, state, held).map(|(rate, _)| rate)
-        }
-        rate_baseline(system, state, held)
+        Rate::of(system, state, held)
     }
 }
 
-#[cfg(target_arch = "x86_64")]
-impl RateCode for Avx2Rates {
-    #[inline(always)]
-    fn rate(system: &RobotSystem, state: &State, held: &HeldInputs) -> Option<Rate> {
-        #[inline(never)]
-        #[target_feature(enable = "avx2")]
-        fn rate_avx2(system: &RobotSystem, state: &State, held: &HeldInputs) -> Option<Rate> {
-            Rate::of(system, state, held).map(|(rate, _)| rate)
-        }
-        // SAFETY: Avx2Rates is only used where runs_avx2_code_path() holds (the CPU has AVX2).
-        unsafe { rate_avx2(system, state, held) }
-    }
-}
-
-/// One RK4 step of length `h` with the rates of `C`. `None` if an evaluation failed
+/// One RK4 step of length `h` with the rates of `rate`. `None` if an evaluation failed
 /// (singular inertia).
 #[inline(always)]
-fn rk4<C: RateCode>(system: &RobotSystem, state: &State, held: &HeldInputs, h: f64) -> Option<State> {
-    let k1 = C::rate(system, state, held)?;
-    let k2 = C::rate(system, &state.advanced(0.5 * h, &k1), held)?;
-    let k3 = C::rate(system, &state.advanced(0.5 * h, &k2), held)?;
-    let k4 = C::rate(system, &state.advanced(h, &k3), held)?;
+fn rk4(
+    system: &RobotSystem,
+    state: &State,
+    held: &HeldInputs,
+    h: f64,
+    rate: impl Fn(&RobotSystem, &State, &HeldInputs) -> Option<Rate>,
+) -> Option<State> {
+    let k1 = rate(system, state, held)?;
+    let k2 = rate(system, &state.advanced(0.5 * h, &k1), held)?;
+    let k3 = rate(system, &state.advanced(0.5 * h, &k2), held)?;
+    let k4 = rate(system, &state.advanced(h, &k3), held)?;
     Some(state.advanced(h, &Rate::rk4_mean(&k1, &k2, &k3, &k4)))
-}
-
-/// [`rk4`] with the compilation this CPU runs.
-#[inline(always)]
-fn rk4_here(system: &RobotSystem, state: &State, held: &HeldInputs, h: f64) -> Option<State> {
-    #[cfg(target_arch = "x86_64")]
-    if crate::cpu::runs_avx2_code_path() {
-        return rk4::<Avx2Rates>(system, state, held, h);
-    }
-    rk4::<BaselineRates>(system, state, held, h)
 }
 
 /// One RK4 step of length `h`. `None` if an evaluation failed (singular inertia).
 pub fn rk4_step(system: &RobotSystem, state: &State, inputs: &MotorInputs, h: f64) -> Option<State> {
-    rk4_here(system, state, &HeldInputs::new(system, inputs), h)
+    rk4(system, state, &HeldInputs::new(system, inputs), h, rate)
 }
 
 /// Integrate `state` from `t` to `t_end` with steps of at most `h`. On failure the
@@ -118,7 +86,7 @@ pub fn advance(system: &RobotSystem, state: &mut State, t: f64, t_end: f64, h: f
     for k in 0..n {
         let t_k = t + k as f64 * h;
         let step = if k + 1 == n { t_end - t_k } else { h };
-        let next = rk4_here(system, state, &held, step).ok_or_else(|| Diverged {
+        let next = rk4(system, state, &held, step, rate).ok_or_else(|| Diverged {
             time: t_k,
             reason: "the inertia matrix is not positive definite".into(),
         })?;
@@ -145,8 +113,8 @@ mod tests {
     use super::*;
     use crate::robot::{RobotParams, Vec6};
 
-    /// `advance` runs the AVX2 compilation on a CPU that has it; `rk4::<BaselineRates>`
-    /// the baseline one. Two seconds with friction, a J2 hard-stop impact and every
+    /// `advance` runs the AVX2 compilation on a CPU that has it; `rk4` with `Rate::of`
+    /// called from this (baseline) test function runs the baseline one. Two seconds with friction, a J2 hard-stop impact and every
     /// energy integral: equal to the bit at every step.
     #[test]
     fn both_code_paths_give_the_same_bits_over_a_trajectory() {
@@ -169,7 +137,7 @@ mod tests {
             for j in 0..10 {
                 let t_j = t + j as f64 * h;
                 let step = if j == 9 { t_end - t_j } else { h };
-                baseline = rk4::<BaselineRates>(&system, &baseline, &HeldInputs::new(&system, &inputs), step).unwrap();
+                baseline = rk4(&system, &baseline, &HeldInputs::new(&system, &inputs), step, Rate::of).unwrap();
             }
             assert_eq!(format!("{dispatched:?}"), format!("{baseline:?}"), "at t = {} s", t + 0.01);
         }

@@ -2,7 +2,7 @@
 
 use crate::robot::drive::MotorInputs;
 use crate::robot::motor::CurrentLoad;
-use crate::robot::system::{Evaluation, RobotSystem};
+use crate::robot::system::RobotSystem;
 use crate::robot::{Vec6, N_JOINTS};
 
 /// The continuous state: physical joint angles and speeds, plus five energy integrals
@@ -87,9 +87,9 @@ impl HeldInputs {
 }
 
 impl Rate {
-    /// The rate of change of `state` under `held` inputs, with the evaluation it came from.
+    /// The rate of change of `state` under `held` inputs.
     #[inline(always)]
-    pub fn of(system: &RobotSystem, state: &State, held: &HeldInputs) -> Option<(Rate, Evaluation)> {
+    pub fn of(system: &RobotSystem, state: &State, held: &HeldInputs) -> Option<Rate> {
         let inputs = &held.motor;
         let e = system.evaluate(&state.theta, &state.theta_dot, inputs)?;
         let mut drive_power = 0.0;
@@ -111,7 +111,7 @@ impl Rate {
             electrical_power,
             copper_power,
         };
-        Some((rate, e))
+        Some(rate)
     }
 
     /// Weighted sum `(a + 2b + 2c + d) / 6` of RK4.

@@ -19,9 +19,9 @@ use std::sync::Arc;
 
 use crate::fmi2::{FmuModel, ModelError, StepOutcome};
 use crate::robot::drive::MotorInputs;
-use crate::robot::energy::{kinetic_energy, potential_energy};
+use crate::robot::energy::{kinetic_energy, potential_energy_of};
 use crate::robot::joints::{controller_to_physical, physical_to_controller};
-use crate::robot::kinematics::{tcp_pose, tcp_velocity, wpr_from_rotation};
+use crate::robot::kinematics::{link_poses, tcp_pose_of, tcp_velocity_of, wpr_from_rotation};
 use crate::robot::motor::electrics;
 use crate::robot::params::{parameter_table, ParamSpec, RobotParams};
 use crate::robot::system::RobotSystem;
@@ -130,10 +130,11 @@ impl Outputs {
             return o;
         };
         let ratio = Vec6::from_fn(|i, _| p.drives[i].ratio);
-        let pose = tcp_pose(p, &state.theta);
+        let links = link_poses(p, &state.theta);
+        let pose = tcp_pose_of(p, &links);
         let wpr = wpr_from_rotation(&pose.rotation);
-        let (v, _) = tcp_velocity(p, &state.theta, &state.theta_dot);
-        let potential = potential_energy(p, &system.model, &state.theta);
+        let (v, _) = tcp_velocity_of(p, &links, &state.theta_dot);
+        let potential = potential_energy_of(&system.model, &links);
         let el: [_; N_JOINTS] = std::array::from_fn(|i| electrics(&p.motors[i], inputs.drive_torque[i], e.drive.motor_speed[i]));
         Outputs {
             joint_angle: physical_to_controller(&state.theta),

@@ -3,7 +3,7 @@
 
 use super::crba::joint_inertia;
 use super::dynamics::DynamicModel;
-use super::kinematics::link_poses;
+use super::kinematics::{link_poses, Pose};
 use super::params::RobotParams;
 use super::{Vec6, N_JOINTS};
 
@@ -15,7 +15,11 @@ pub fn kinetic_energy(model: &DynamicModel, theta: &Vec6, theta_dot: &Vec6) -> f
 
 /// Gravitational potential energy (J) of links and payload, physical angles.
 pub fn potential_energy(params: &RobotParams, model: &DynamicModel, theta: &Vec6) -> f64 {
-    let poses = link_poses(params, theta);
+    potential_energy_of(model, &link_poses(params, theta))
+}
+
+/// [`potential_energy`] from the link poses of [`link_poses`].
+pub fn potential_energy_of(model: &DynamicModel, poses: &[Pose; N_JOINTS]) -> f64 {
     (0..N_JOINTS)
         .map(|i| {
             let b = &model.bodies[i];

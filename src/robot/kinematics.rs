@@ -106,7 +106,12 @@ pub fn flange_pose(params: &RobotParams, theta: &Vec6) -> Pose {
 
 /// Tool frame pose in WORLD (physical angles).
 pub fn tcp_pose(params: &RobotParams, theta: &Vec6) -> Pose {
-    tcp_of(params, &link_poses(params, theta)[N_JOINTS - 1])
+    tcp_pose_of(params, &link_poses(params, theta))
+}
+
+/// Tool frame pose in WORLD from the link poses of [`link_poses`].
+pub fn tcp_pose_of(params: &RobotParams, links: &[Pose; N_JOINTS]) -> Pose {
+    tcp_of(params, &links[N_JOINTS - 1])
 }
 
 /// The flange frame of a link-6 pose.
@@ -122,8 +127,12 @@ fn tcp_of(params: &RobotParams, link6: &Pose) -> Pose {
 /// TCP linear velocity (m/s) and tool angular velocity (rad/s) in WORLD, from
 /// physical angles and speeds.
 pub fn tcp_velocity(params: &RobotParams, theta: &Vec6, theta_dot: &Vec6) -> (Vec3, Vec3) {
-    let links = link_poses(params, theta);
-    let tcp = tcp_of(params, &links[N_JOINTS - 1]).position;
+    tcp_velocity_of(params, &link_poses(params, theta), theta_dot)
+}
+
+/// [`tcp_velocity`] from the link poses of [`link_poses`].
+pub fn tcp_velocity_of(params: &RobotParams, links: &[Pose; N_JOINTS], theta_dot: &Vec6) -> (Vec3, Vec3) {
+    let tcp = tcp_pose_of(params, links).position;
     let mut v = Vec3::zeros();
     let mut w = Vec3::zeros();
     for i in 0..N_JOINTS {

@@ -22,10 +22,16 @@ fn bench(c: &mut Criterion) {
     let qd = Vec6::new(0.5, -0.2, 0.3, 1.0, 0.4, -0.8);
     let qdd = Vec6::new(1.0, 2.0, -1.0, 3.0, 0.5, -2.0);
     let tau = Vec6::new(100.0, -200.0, 50.0, 5.0, 3.0, 1.0);
-    c.bench_function("forward_dynamics", |b| b.iter(|| forward_dynamics(model, black_box(&q), black_box(&qd), black_box(&tau))));
-    c.bench_function("forward_dynamics_crba", |b| b.iter(|| forward_dynamics_crba(model, black_box(&q), black_box(&qd), black_box(&tau))));
+    c.bench_function("forward_dynamics", |b| {
+        b.iter(|| forward_dynamics(model, black_box(&q), black_box(&qd), black_box(&tau)))
+    });
+    c.bench_function("forward_dynamics_crba", |b| {
+        b.iter(|| forward_dynamics_crba(model, black_box(&q), black_box(&qd), black_box(&tau)))
+    });
     c.bench_function("aba", |b| b.iter(|| aba(model, black_box(&q), black_box(&qd), black_box(&tau))));
-    c.bench_function("inverse_dynamics", |b| b.iter(|| inverse_dynamics(model, black_box(&q), black_box(&qd), black_box(&qdd))));
+    c.bench_function("inverse_dynamics", |b| {
+        b.iter(|| inverse_dynamics(model, black_box(&q), black_box(&qd), black_box(&qdd)))
+    });
     c.bench_function("rnea_with_rotations", |b| {
         b.iter(|| {
             let rot = model.rotations(black_box(&q));
@@ -53,8 +59,12 @@ fn bench(c: &mut Criterion) {
     // AM100iB's known zeros (src/robot/structure.rs).
     let mut dense = RobotSystem::new(RobotParams::default());
     dense.model = dense.model.clone().with_dense_structure();
-    c.bench_function("forward_dynamics_dense", |b| b.iter(|| forward_dynamics(&dense.model, black_box(&q), black_box(&qd), black_box(&tau))));
-    c.bench_function("inverse_dynamics_dense", |b| b.iter(|| inverse_dynamics(&dense.model, black_box(&q), black_box(&qd), black_box(&qdd))));
+    c.bench_function("forward_dynamics_dense", |b| {
+        b.iter(|| forward_dynamics(&dense.model, black_box(&q), black_box(&qd), black_box(&tau)))
+    });
+    c.bench_function("inverse_dynamics_dense", |b| {
+        b.iter(|| inverse_dynamics(&dense.model, black_box(&q), black_box(&qd), black_box(&qdd)))
+    });
     c.bench_function("rk4_step_dense", |b| b.iter(|| rk4_step(&dense, black_box(&state), &inputs, 1e-3)));
 }
 

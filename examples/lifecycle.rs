@@ -45,14 +45,19 @@ impl Lifecycle for RobotFmu {
 }
 
 impl Lifecycle for ControllerFmu {
-    const START_REALS: &'static [(&'static str, f64)] = &[("trajectory.override", 0.8), ("trajectory.dwellBefore", 0.05)];
+    const START_REALS: &'static [(&'static str, f64)] =
+        &[("trajectory.override", 0.8), ("trajectory.dwellBefore", 0.05)];
     const START_INTEGERS: &'static [(&'static str, i32)] = &[("trajectory.experiment", 2)];
     const START_BOOLEANS: &'static [&'static str] = &[];
     const HUGE_STEP: fmi2Status = fmi2OK; // static: every step completes
 }
 
 fn vr<M: FmuModel>(name: &str) -> u32 {
-    M::variables().into_iter().find(|v| v.name == name).unwrap_or_else(|| panic!("{}: no {name}", M::MODEL_IDENTIFIER)).value_reference
+    M::variables()
+        .into_iter()
+        .find(|v| v.name == name)
+        .unwrap_or_else(|| panic!("{}: no {name}", M::MODEL_IDENTIFIER))
+        .value_reference
 }
 
 /// Value references of the Real inputs (set before every step) and of all Reals (read after it).
@@ -228,12 +233,20 @@ lifecycle!(robot, RobotFmu, fanuc_am100ib::export_fmi2!(fanuc_am100ib::fmu::Robo
 lifecycle!(controller, ControllerFmu, fanuc_am100ib::__fmi2_functions!([] fanuc_am100ib::controller_fmu::ControllerFmu););
 
 /// `cycles` cycles of `M`.
-fn cycles<M: Lifecycle>(cycles: usize, functions: &fmi2CallbackFunctions, cycle: unsafe fn(&fmi2CallbackFunctions, &Io, usize)) {
+fn cycles<M: Lifecycle>(
+    cycles: usize,
+    functions: &fmi2CallbackFunctions,
+    cycle: unsafe fn(&fmi2CallbackFunctions, &Io, usize),
+) {
     let io = Io { inputs: reals::<M>(true), reals: reals::<M>(false) };
     for k in 0..cycles {
         unsafe { cycle(functions, &io, k) };
     }
-    println!("lifecycle: {} {cycles} cycles, {} log messages so far", M::MODEL_IDENTIFIER, MESSAGES.load(Ordering::Relaxed));
+    println!(
+        "lifecycle: {} {cycles} cycles, {} log messages so far",
+        M::MODEL_IDENTIFIER,
+        MESSAGES.load(Ordering::Relaxed)
+    );
 }
 
 fn main() {

@@ -10,7 +10,8 @@ use fanuc_am100ib::sim::{rk4_step, State};
 fn main() {
     let system = RobotSystem::new(RobotParams::default());
     let inputs = MotorInputs { drive_torque: Vec6::repeat(0.5), friction_torque: Vec6::zeros() };
-    let mut state = State::at_rest(Vec6::new(0.3, -0.4, 0.5, 1.0, -0.7, 0.9), Vec6::new(0.5, -0.2, 0.3, 1.0, 0.4, -0.8));
+    let mut state =
+        State::at_rest(Vec6::new(0.3, -0.4, 0.5, 1.0, -0.7, 0.9), Vec6::new(0.5, -0.2, 0.3, 1.0, 0.4, -0.8));
     for _ in 0..10_000 {
         state = rk4_step(&system, std::hint::black_box(&state), &inputs, 1e-4).unwrap();
     }

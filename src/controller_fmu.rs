@@ -193,7 +193,16 @@ angles and speeds in, driving torque of each motor out.";
         use Variability::*;
         let d = Settings::default();
         let j3 = |i: u32| if i == 3 { " (controller convention: forearm relative to the horizontal)" } else { "" };
-        let mut v = vec![real("time".into(), VR_TIME, Independent, Continuous, None, Some(u::TIME), "simulation time".into(), None)];
+        let mut v = vec![real(
+            "time".into(),
+            VR_TIME,
+            Independent,
+            Continuous,
+            None,
+            Some(u::TIME),
+            "simulation time".into(),
+            None,
+        )];
         let inputs: Vec<u32> = (1..=N_JOINTS as u32).flat_map(|i| [VR_JOINT_ANGLE + i, VR_JOINT_SPEED + i]).collect();
         for i in 1..=N_JOINTS as u32 {
             v.push(real(format!("drive[{i}].torque"), VR_DRIVE_TORQUE + i, Output, Continuous, Some(Initial::Calculated), Some(u::TORQUE),
@@ -201,30 +210,78 @@ angles and speeds in, driving torque of each motor out.";
             v.last_mut().expect("just pushed").input_dependencies = inputs.clone();
         }
         for i in 1..=N_JOINTS as u32 {
-            v.push(real(format!("joint[{i}].angle"), VR_JOINT_ANGLE + i, Input, Continuous, None, Some(u::ANGLE),
-                format!("measured angle of J{i}{} (the robot's joint[{i}].angle)", j3(i)), Some(0.0)));
+            v.push(real(
+                format!("joint[{i}].angle"),
+                VR_JOINT_ANGLE + i,
+                Input,
+                Continuous,
+                None,
+                Some(u::ANGLE),
+                format!("measured angle of J{i}{} (the robot's joint[{i}].angle)", j3(i)),
+                Some(0.0),
+            ));
         }
         for i in 1..=N_JOINTS as u32 {
-            v.push(real(format!("joint[{i}].speed"), VR_JOINT_SPEED + i, Input, Continuous, None, Some(u::ANGULAR_VELOCITY),
-                format!("measured speed of J{i}{} (the robot's joint[{i}].speed)", j3(i)), Some(0.0)));
+            v.push(real(
+                format!("joint[{i}].speed"),
+                VR_JOINT_SPEED + i,
+                Input,
+                Continuous,
+                None,
+                Some(u::ANGULAR_VELOCITY),
+                format!("measured speed of J{i}{} (the robot's joint[{i}].speed)", j3(i)),
+                Some(0.0),
+            ));
         }
         for i in 1..=N_JOINTS as u32 {
-            v.push(real(format!("reference[{i}].angle"), VR_REFERENCE_ANGLE + i, Output, Continuous, Some(Initial::Calculated), Some(u::ANGLE),
-                format!("reference angle of J{i}{}", j3(i)), None));
+            v.push(real(
+                format!("reference[{i}].angle"),
+                VR_REFERENCE_ANGLE + i,
+                Output,
+                Continuous,
+                Some(Initial::Calculated),
+                Some(u::ANGLE),
+                format!("reference angle of J{i}{}", j3(i)),
+                None,
+            ));
         }
         for i in 1..=N_JOINTS as u32 {
-            v.push(real(format!("reference[{i}].speed"), VR_REFERENCE_SPEED + i, Output, Continuous, Some(Initial::Calculated), Some(u::ANGULAR_VELOCITY),
-                format!("reference speed of J{i}{}", j3(i)), None));
+            v.push(real(
+                format!("reference[{i}].speed"),
+                VR_REFERENCE_SPEED + i,
+                Output,
+                Continuous,
+                Some(Initial::Calculated),
+                Some(u::ANGULAR_VELOCITY),
+                format!("reference speed of J{i}{}", j3(i)),
+                None,
+            ));
         }
         for i in 1..=N_JOINTS as u32 {
-            v.push(real(format!("tracking[{i}].error"), VR_TRACKING_ERROR + i, Output, Continuous, Some(Initial::Calculated), Some(u::ANGLE),
-                format!("tracking error of J{i}: reference[{i}].angle - joint[{i}].angle"), None));
+            v.push(real(
+                format!("tracking[{i}].error"),
+                VR_TRACKING_ERROR + i,
+                Output,
+                Continuous,
+                Some(Initial::Calculated),
+                Some(u::ANGLE),
+                format!("tracking error of J{i}: reference[{i}].angle - joint[{i}].angle"),
+                None,
+            ));
             v.last_mut().expect("just pushed").input_dependencies = vec![VR_JOINT_ANGLE + i];
         }
         for (base, what, pose) in [(VR_START, "start", &d.start), (VR_STOP, "stop", &d.stop)] {
             for i in 1..=N_JOINTS as u32 {
-                v.push(real(format!("trajectory.{what}[{i}]"), base + i, Parameter, Fixed, None, Some(u::ANGLE),
-                    format!("{what} angle of J{i}{} when trajectory.experiment = 0 [default: experiment 1's]", j3(i)), Some(pose[i as usize - 1])));
+                v.push(real(
+                    format!("trajectory.{what}[{i}]"),
+                    base + i,
+                    Parameter,
+                    Fixed,
+                    None,
+                    Some(u::ANGLE),
+                    format!("{what} angle of J{i}{} when trajectory.experiment = 0 [default: experiment 1's]", j3(i)),
+                    Some(pose[i as usize - 1]),
+                ));
             }
         }
         let mut o = real("trajectory.override".into(), VR_OVERRIDE, Parameter, Fixed, None, None,
@@ -255,8 +312,16 @@ angles and speeds in, driving torque of each motor out.";
             min: None,
             max: None,
         });
-        v.push(real("trajectory.duration".into(), VR_DURATION, CalculatedParameter, Fixed, Some(Initial::Calculated), Some(u::TIME),
-            "whole duration of the trajectory: dwell before, motion, dwell after".into(), None));
+        v.push(real(
+            "trajectory.duration".into(),
+            VR_DURATION,
+            CalculatedParameter,
+            Fixed,
+            Some(Initial::Calculated),
+            Some(u::TIME),
+            "whole duration of the trajectory: dwell before, motion, dwell after".into(),
+            None,
+        ));
         v
     }
 
@@ -312,9 +377,17 @@ angles and speeds in, driving torque of each motor out.";
 
     fn set_real(&mut self, vr: u32, value: f64) -> Result<(), ModelError> {
         if !value.is_finite() {
-            return Err(ModelError(format!("{} = {value} refused: not finite; the previous value is kept", Self::variable_name(vr))));
+            return Err(ModelError(format!(
+                "{} = {value} refused: not finite; the previous value is kept",
+                Self::variable_name(vr)
+            )));
         }
-        let refuse = |rule: &str| Err(ModelError(format!("{} = {value} refused: must be {rule}; the previous value is kept", Self::variable_name(vr))));
+        let refuse = |rule: &str| {
+            Err(ModelError(format!(
+                "{} = {value} refused: must be {rule}; the previous value is kept",
+                Self::variable_name(vr)
+            )))
+        };
         let s = &mut self.settings;
         match vr {
             VR_OVERRIDE if !(value > 0.0 && value <= 1.0) => return refuse("in (0, 1]"),
@@ -429,7 +502,8 @@ angles and speeds in, driving torque of each motor out.";
         if bytes.len() != expected {
             return Err(ModelError(format!("controller state has {} bytes, expected {expected}", bytes.len())));
         }
-        let v: Vec<f64> = bytes.chunks_exact(8).map(|c| f64::from_le_bytes(c.try_into().expect("8-byte chunk"))).collect();
+        let v: Vec<f64> =
+            bytes.chunks_exact(8).map(|c| f64::from_le_bytes(c.try_into().expect("8-byte chunk"))).collect();
         let six = |k: usize| Vec6::from_fn(|i, _| v[k + i]);
         let experiment = v[0];
         let (start, stop) = (six(1), six(7));
@@ -437,19 +511,37 @@ angles and speeds in, driving torque of each motor out.";
         let (angle, speed) = (six(17), six(23));
         let (start_time, time, initialized) = (v[29], v[30], v[31] != 0.0);
         let all = [override_fraction, dwell_before, dwell_after, bandwidth, start_time, time];
-        if !(all.iter().chain(start.iter()).chain(stop.iter()).chain(angle.iter()).chain(speed.iter()).all(|x| x.is_finite())) {
+        if !(all
+            .iter()
+            .chain(start.iter())
+            .chain(stop.iter())
+            .chain(angle.iter())
+            .chain(speed.iter())
+            .all(|x| x.is_finite()))
+        {
             return Err(ModelError("controller state: a parameter, an input or the time is not finite".into()));
         }
         if !(0.0..=EXPERIMENT_COUNT as f64).contains(&experiment) || experiment.fract() != 0.0 {
-            return Err(ModelError(format!("controller state: trajectory.experiment = {experiment} is not 0..{EXPERIMENT_COUNT}")));
+            return Err(ModelError(format!(
+                "controller state: trajectory.experiment = {experiment} is not 0..{EXPERIMENT_COUNT}"
+            )));
         }
-        let settings = Settings { experiment: experiment as i32, start, stop, override_fraction, dwell_before, dwell_after, bandwidth };
+        let settings = Settings {
+            experiment: experiment as i32,
+            start,
+            stop,
+            override_fraction,
+            dwell_before,
+            dwell_after,
+            bandwidth,
+        };
         let controller = match settings.controller() {
             Ok(c) => Some(c),
             Err(e) if initialized => return Err(ModelError(format!("controller state: {e}"))),
             Err(_) => None,
         };
-        let mut m = ControllerFmu { settings, controller, angle, speed, start_time, time, initialized, outputs: Outputs::NAN };
+        let mut m =
+            ControllerFmu { settings, controller, angle, speed, start_time, time, initialized, outputs: Outputs::NAN };
         m.refresh_outputs();
         Ok(m)
     }

@@ -135,7 +135,8 @@ impl Outputs {
         let wpr = wpr_from_rotation(&pose.rotation);
         let (v, _) = tcp_velocity_of(p, &links, &state.theta_dot);
         let potential = potential_energy_of(&system.model, &links);
-        let el: [_; N_JOINTS] = std::array::from_fn(|i| electrics(&p.motors[i], inputs.drive_torque[i], e.drive.motor_speed[i]));
+        let el: [_; N_JOINTS] =
+            std::array::from_fn(|i| electrics(&p.motors[i], inputs.drive_torque[i], e.drive.motor_speed[i]));
         Outputs {
             joint_angle: physical_to_controller(&state.theta),
             joint_speed: physical_to_controller(&state.theta_dot),
@@ -198,7 +199,8 @@ impl RobotFmu {
             // Before initialization ends the outputs show the start values with the
             // parameters as currently set (when they are valid).
             self.system = RobotSystem::new(self.params.clone());
-            self.state = State::at_rest(controller_to_physical(&self.start_angle), controller_to_physical(&self.start_speed));
+            self.state =
+                State::at_rest(controller_to_physical(&self.start_angle), controller_to_physical(&self.start_speed));
         }
         self.outputs = Outputs::compute(&self.system, &self.state, &self.inputs);
     }
@@ -278,15 +280,40 @@ motors), TCP pose and energies out.";
         use Causality::*;
         use Variability::*;
         let defaults = RobotParams::default();
-        let mut v = vec![real("time".into(), VR_TIME, Independent, Continuous, None, Some(u::TIME), "simulation time".into(), None)];
-        let inputs: Vec<u32> = (1..=N_JOINTS as u32).flat_map(|i| [VR_DRIVE_TORQUE + i, VR_DRIVE_FRICTION + i]).collect();
+        let mut v = vec![real(
+            "time".into(),
+            VR_TIME,
+            Independent,
+            Continuous,
+            None,
+            Some(u::TIME),
+            "simulation time".into(),
+            None,
+        )];
+        let inputs: Vec<u32> =
+            (1..=N_JOINTS as u32).flat_map(|i| [VR_DRIVE_TORQUE + i, VR_DRIVE_FRICTION + i]).collect();
         for i in 1..=N_JOINTS as u32 {
-            v.push(real(format!("drive[{i}].torque"), VR_DRIVE_TORQUE + i, Input, Continuous, None, Some(u::TORQUE), format!("driving torque on motor shaft {i}"), Some(0.0)));
+            v.push(real(
+                format!("drive[{i}].torque"),
+                VR_DRIVE_TORQUE + i,
+                Input,
+                Continuous,
+                None,
+                Some(u::TORQUE),
+                format!("driving torque on motor shaft {i}"),
+                Some(0.0),
+            ));
         }
         for i in 1..=N_JOINTS as u32 {
             v.push(real(format!("drive[{i}].friction"), VR_DRIVE_FRICTION + i, Input, Continuous, None, Some(u::TORQUE), format!("friction torque on motor shaft {i}, added algebraically to the driving torque (give it the sign that opposes the motion)"), Some(0.0)));
         }
-        let j3 = |i: u32| if i == 3 { " (controller convention: forearm relative to the horizontal; physical J3 axis = J2 + J3)" } else { "" };
+        let j3 = |i: u32| {
+            if i == 3 {
+                " (controller convention: forearm relative to the horizontal; physical J3 axis = J2 + J3)"
+            } else {
+                ""
+            }
+        };
         type Block = (u32, &'static str, Unit, &'static str, bool);
         let blocks: [Block; 11] = [
             (VR_JOINT_ANGLE, "joint[{i}].angle", u::ANGLE, "angle of J{i}{c}; its start value is the initial angle", false),
@@ -316,7 +343,10 @@ motors), TCP pose and energies out.";
                 );
                 if feedthrough {
                     // Motor power and electrics depend on their own driving torque only (the speed is state).
-                    let own_torque = matches!(base, VR_MOTOR_POWER | VR_MOTOR_CURRENT | VR_MOTOR_VOLTAGE | VR_MOTOR_ELECTRICAL_POWER);
+                    let own_torque = matches!(
+                        base,
+                        VR_MOTOR_POWER | VR_MOTOR_CURRENT | VR_MOTOR_VOLTAGE | VR_MOTOR_ELECTRICAL_POWER
+                    );
                     var.input_dependencies = if own_torque { vec![VR_DRIVE_TORQUE + i] } else { inputs.clone() };
                 }
                 v.push(var);
@@ -324,10 +354,28 @@ motors), TCP pose and energies out.";
         }
         for (k, (name, desc)) in TCP_NAMES.iter().enumerate() {
             let unit = [u::LENGTH, u::ANGLE, u::VELOCITY][k / 3];
-            v.push(real(name.to_string(), VR_TCP + k as u32, Output, Continuous, Some(Initial::Calculated), Some(unit), desc.to_string(), None));
+            v.push(real(
+                name.to_string(),
+                VR_TCP + k as u32,
+                Output,
+                Continuous,
+                Some(Initial::Calculated),
+                Some(unit),
+                desc.to_string(),
+                None,
+            ));
         }
         for (k, (name, desc)) in ENERGY_NAMES.iter().enumerate() {
-            v.push(real(name.to_string(), VR_ENERGY + k as u32, Output, Continuous, Some(Initial::Calculated), Some(u::ENERGY), desc.to_string(), None));
+            v.push(real(
+                name.to_string(),
+                VR_ENERGY + k as u32,
+                Output,
+                Continuous,
+                Some(Initial::Calculated),
+                Some(u::ENERGY),
+                desc.to_string(),
+                None,
+            ));
         }
         for (k, spec) in parameter_table().iter().enumerate() {
             let mut var = real(
@@ -343,7 +391,17 @@ motors), TCP pose and energies out.";
             var.min = spec.min;
             v.push(var);
         }
-        let mut step = real("solver.step".into(), VR_SOLVER_STEP, Parameter, Fixed, None, Some(u::TIME), "internal RK4 step; each communication step ends exactly on its end time with a shorter last substep".into(), Some(DEFAULT_SOLVER_STEP));
+        let mut step = real(
+            "solver.step".into(),
+            VR_SOLVER_STEP,
+            Parameter,
+            Fixed,
+            None,
+            Some(u::TIME),
+            "internal RK4 step; each communication step ends exactly on its end time with a shorter last substep"
+                .into(),
+            Some(DEFAULT_SOLVER_STEP),
+        );
         step.min = Some(MIN_SOLVER_STEP);
         step.max = Some(MAX_SOLVER_STEP);
         v.push(step);
@@ -411,7 +469,10 @@ motors), TCP pose and energies out.";
         let table = Arc::clone(&self.table);
         let var = Self::classify(vr, &table).ok_or_else(|| Self::unknown(vr))?;
         if !value.is_finite() {
-            return Err(ModelError(format!("{} = {value} refused: not finite; the previous value is kept", Self::variable_name(vr))));
+            return Err(ModelError(format!(
+                "{} = {value} refused: not finite; the previous value is kept",
+                Self::variable_name(vr)
+            )));
         }
         match var {
             Var::Time => return Err(ModelError("time cannot be set".into())),
@@ -425,7 +486,9 @@ motors), TCP pose and energies out.";
                 }
                 self.solver_step = value;
             }
-            Var::Parameter(spec) => self.params.set(spec, value).map_err(|e| ModelError(format!("{e}; the previous value is kept")))?,
+            Var::Parameter(spec) => {
+                self.params.set(spec, value).map_err(|e| ModelError(format!("{e}; the previous value is kept")))?
+            }
             Var::Output(vr) => {
                 if let Some(i) = axis_of(vr, VR_JOINT_ANGLE) {
                     self.start_angle[i] = value;
@@ -519,7 +582,14 @@ motors), TCP pose and energies out.";
         }
         put(if self.params.hard_stops { 1.0 } else { 0.0 });
         put(self.solver_step);
-        for v in [&self.start_angle, &self.start_speed, &self.inputs.drive_torque, &self.inputs.friction_torque, &self.state.theta, &self.state.theta_dot] {
+        for v in [
+            &self.start_angle,
+            &self.start_speed,
+            &self.inputs.drive_torque,
+            &self.inputs.friction_torque,
+            &self.state.theta,
+            &self.state.theta_dot,
+        ] {
             v.iter().for_each(|x| put(*x));
         }
         put(self.state.drive_work);
@@ -551,7 +621,8 @@ motors), TCP pose and energies out.";
             )));
         }
         let mut six = || Vec6::from_fn(|_, _| next());
-        let (start_angle, start_speed, drive_torque, friction_torque, theta, theta_dot) = (six(), six(), six(), six(), six(), six());
+        let (start_angle, start_speed, drive_torque, friction_torque, theta, theta_dot) =
+            (six(), six(), six(), six(), six(), six());
         let state = State {
             theta,
             theta_dot,

@@ -13,8 +13,8 @@
 //! (`fmus/robot/`: `export_fmi2!(fanuc_am100ib::fmu::RobotFmu)`, `fmus/controller/`:
 //! `export_fmi2!(fanuc_am100ib::controller_fmu::ControllerFmu)`).
 pub mod control;
-pub mod cpu;
 pub mod controller_fmu;
+pub mod cpu;
 pub mod fmi2;
 pub mod fmu;
 pub mod math;

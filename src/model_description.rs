@@ -49,16 +49,13 @@ pub fn render<M: FmuModel>() -> String {
             stop_time: xml_double(stop_time),
             step_size: xml_double(step_size),
         },
-        model_variables: ModelVariables {
-            variables: variables.iter().map(scalar_variable).collect(),
-        },
+        model_variables: ModelVariables { variables: variables.iter().map(scalar_variable).collect() },
         model_structure: model_structure(&variables),
     };
     let mut out = String::from("<?xml version=\"1.0\" encoding=\"UTF-8\"?>\n");
     let mut ser = quick_xml::se::Serializer::new(&mut out);
     ser.indent(' ', 2);
-    doc.serialize(ser)
-        .expect("the modelDescription structures always serialize");
+    doc.serialize(ser).expect("the modelDescription structures always serialize");
     out.push('\n');
     out
 }
@@ -105,10 +102,7 @@ pub fn initial_unknowns(sorted: &[Variable]) -> Vec<usize> {
         .iter()
         .enumerate()
         .filter(|(_, v)| match v.causality {
-            Causality::Output => matches!(
-                effective_initial(v),
-                Some(Initial::Approx) | Some(Initial::Calculated)
-            ),
+            Causality::Output => matches!(effective_initial(v), Some(Initial::Approx) | Some(Initial::Calculated)),
             Causality::CalculatedParameter => true,
             _ => false,
         })
@@ -132,20 +126,12 @@ pub fn table_problems(variables: &[Variable]) -> Vec<String> {
     let mut units: HashMap<&str, &Unit> = HashMap::new();
     let by_vr: HashMap<u32, &Variable> = variables.iter().map(|v| (v.value_reference, v)).collect();
 
-    if variables
-        .windows(2)
-        .any(|w| w[0].value_reference > w[1].value_reference)
-    {
+    if variables.windows(2).any(|w| w[0].value_reference > w[1].value_reference) {
         problems.push("variables() is not sorted by value reference".to_string());
     }
-    let independents = variables
-        .iter()
-        .filter(|v| v.causality == C::Independent)
-        .count();
+    let independents = variables.iter().filter(|v| v.causality == C::Independent).count();
     if independents > 1 {
-        problems.push(format!(
-            "{independents} independent variables; at most one is allowed"
-        ));
+        problems.push(format!("{independents} independent variables; at most one is allowed"));
     }
 
     for v in variables {
@@ -154,10 +140,7 @@ pub fn table_problems(variables: &[Variable]) -> Vec<String> {
             problems.push(format!("{n}: name is not unique"));
         }
         if !vrs.insert(v.value_reference) {
-            problems.push(format!(
-                "{n}: value reference {} is not unique",
-                v.value_reference
-            ));
+            problems.push(format!("{n}: value reference {} is not unique", v.value_reference));
         }
         if !structured_name_ok(n) {
             problems.push(format!("{n}: not a legal structured name"));
@@ -172,10 +155,8 @@ pub fn table_problems(variables: &[Variable]) -> Vec<String> {
                 | (C::Independent, V::Continuous)
         );
         if !legal_pair {
-            problems.push(format!(
-                "{n}: causality {:?} with variability {:?} is not allowed",
-                v.causality, v.variability
-            ));
+            problems
+                .push(format!("{n}: causality {:?} with variability {:?} is not allowed", v.causality, v.variability));
         }
         if v.var_type != VarType::Real && v.variability == V::Continuous {
             problems.push(format!("{n}: only Real variables may be continuous"));
@@ -202,14 +183,13 @@ pub fn table_problems(variables: &[Variable]) -> Vec<String> {
 
         // start: required for inputs, exact and approx; forbidden for calculated and independent.
         let initial = effective_initial(v);
-        let needs_start = v.causality == C::Input
-            || matches!(initial, Some(Initial::Exact) | Some(Initial::Approx));
+        let needs_start = v.causality == C::Input || matches!(initial, Some(Initial::Exact) | Some(Initial::Approx));
         let forbids_start = v.causality == C::Independent || initial == Some(Initial::Calculated);
         match (&v.start, needs_start, forbids_start) {
             (None, true, _) => problems.push(format!("{n}: needs a start value")),
-            (Some(_), _, true) => problems.push(format!(
-                "{n}: must not have a start value (initial calculated or independent)"
-            )),
+            (Some(_), _, true) => {
+                problems.push(format!("{n}: must not have a start value (initial calculated or independent)"))
+            }
             _ => {}
         }
         if let Some(start) = &v.start {
@@ -234,17 +214,14 @@ pub fn table_problems(variables: &[Variable]) -> Vec<String> {
             }
         }
         if v.var_type != VarType::Real && (v.min.is_some() || v.max.is_some() || v.unit.is_some()) {
-            problems.push(format!(
-                "{n}: min, max and unit are written for Real variables only"
-            ));
+            problems.push(format!("{n}: min, max and unit are written for Real variables only"));
         }
 
         if let Some(unit) = &v.unit {
             match units.get(unit.name) {
-                Some(known) if *known != unit => problems.push(format!(
-                    "{n}: unit {} is defined differently by another variable",
-                    unit.name
-                )),
+                Some(known) if *known != unit => {
+                    problems.push(format!("{n}: unit {} is defined differently by another variable", unit.name))
+                }
                 _ => {
                     units.insert(unit.name, unit);
                 }
@@ -257,10 +234,8 @@ pub fn table_problems(variables: &[Variable]) -> Vec<String> {
         for vr in &v.input_dependencies {
             match by_vr.get(vr) {
                 Some(dep) if dep.causality == C::Input => {}
-                Some(dep) => problems.push(format!(
-                    "{n}: input_dependencies names {} (vr {vr}), which is not an input",
-                    dep.name
-                )),
+                Some(dep) => problems
+                    .push(format!("{n}: input_dependencies names {} (vr {vr}), which is not an input", dep.name)),
                 None => problems.push(format!("{n}: input_dependencies names unknown vr {vr}")),
             }
         }
@@ -291,18 +266,13 @@ fn part_ok(part: &str) -> bool {
         base.len() >= 3 && base.ends_with('\'')
     } else {
         let mut chars = base.chars();
-        chars
-            .next()
-            .is_some_and(|c| c == '_' || c.is_ascii_alphabetic())
+        chars.next().is_some_and(|c| c == '_' || c.is_ascii_alphabetic())
             && chars.all(|c| c == '_' || c.is_ascii_alphanumeric())
     };
     let indices_ok = indices.is_none_or(|s| {
         s.strip_prefix('[')
             .and_then(|s| s.strip_suffix(']'))
-            .is_some_and(|list| {
-                list.split(',')
-                    .all(|i| !i.is_empty() && i.bytes().all(|b| b.is_ascii_digit()))
-            })
+            .is_some_and(|list| list.split(',').all(|i| !i.is_empty() && i.bytes().all(|b| b.is_ascii_digit())))
     });
     base_ok && indices_ok
 }
@@ -351,20 +321,15 @@ fn initial_str(i: Initial) -> &'static str {
 
 /// The log categories the FMI layer declares.
 fn log_categories() -> Option<LogCategories> {
-    let categories: Vec<Category> = fmi2_api::LOG_CATEGORIES
-        .iter()
-        .map(|(name, description)| Category { name, description })
-        .collect();
+    let categories: Vec<Category> =
+        fmi2_api::LOG_CATEGORIES.iter().map(|(name, description)| Category { name, description }).collect();
     (!categories.is_empty()).then_some(LogCategories { categories })
 }
 
 /// One `<Unit>` per distinct unit name, sorted by name.
 fn unit_definitions(variables: &[Variable]) -> Option<UnitDefinitions> {
-    let distinct: BTreeMap<&str, &Unit> = variables
-        .iter()
-        .filter_map(|v| v.unit.as_ref())
-        .map(|u| (u.name, u))
-        .collect();
+    let distinct: BTreeMap<&str, &Unit> =
+        variables.iter().filter_map(|v| v.unit.as_ref()).map(|u| (u.name, u)).collect();
     let units: Vec<UnitXml> = distinct
         .values()
         .map(|u| {
@@ -427,21 +392,13 @@ fn scalar_variable(v: &Variable) -> ScalarVariable<'_> {
 }
 
 fn model_structure(sorted: &[Variable]) -> ModelStructure {
-    let index_of: HashMap<u32, usize> = sorted
-        .iter()
-        .enumerate()
-        .map(|(i, v)| (v.value_reference, i + 1))
-        .collect();
+    let index_of: HashMap<u32, usize> = sorted.iter().enumerate().map(|(i, v)| (v.value_reference, i + 1)).collect();
     let outputs: Vec<UnknownXml> = sorted
         .iter()
         .enumerate()
         .filter(|(_, v)| v.causality == Causality::Output)
         .map(|(i, v)| {
-            let mut deps: Vec<usize> = v
-                .input_dependencies
-                .iter()
-                .filter_map(|vr| index_of.get(vr).copied())
-                .collect();
+            let mut deps: Vec<usize> = v.input_dependencies.iter().filter_map(|vr| index_of.get(vr).copied()).collect();
             deps.sort_unstable();
             deps.dedup();
             UnknownXml {
@@ -453,11 +410,7 @@ fn model_structure(sorted: &[Variable]) -> ModelStructure {
         .collect();
     let initial: Vec<UnknownXml> = initial_unknowns(sorted)
         .into_iter()
-        .map(|index| UnknownXml {
-            index,
-            dependencies: None,
-            dependencies_kind: None,
-        })
+        .map(|index| UnknownXml { index, dependencies: None, dependencies_kind: None })
         .collect();
     ModelStructure {
         outputs: (!outputs.is_empty()).then_some(Unknowns { unknowns: outputs }),
@@ -682,41 +635,11 @@ pub mod testing {
 
     pub const RAD: Unit = Unit {
         name: "rad",
-        base: BaseUnit {
-            kg: 0,
-            m: 0,
-            s: 0,
-            a: 0,
-            rad: 1,
-        },
-        display: Some(DisplayUnit {
-            name: "deg",
-            factor: 57.29577951308232,
-            offset: 0.0,
-        }),
+        base: BaseUnit { kg: 0, m: 0, s: 0, a: 0, rad: 1 },
+        display: Some(DisplayUnit { name: "deg", factor: 57.29577951308232, offset: 0.0 }),
     };
-    pub const NM: Unit = Unit {
-        name: "N.m",
-        base: BaseUnit {
-            kg: 1,
-            m: 2,
-            s: -2,
-            a: 0,
-            rad: 0,
-        },
-        display: None,
-    };
-    pub const SEC: Unit = Unit {
-        name: "s",
-        base: BaseUnit {
-            kg: 0,
-            m: 0,
-            s: 1,
-            a: 0,
-            rad: 0,
-        },
-        display: None,
-    };
+    pub const NM: Unit = Unit { name: "N.m", base: BaseUnit { kg: 1, m: 2, s: -2, a: 0, rad: 0 }, display: None };
+    pub const SEC: Unit = Unit { name: "s", base: BaseUnit { kg: 0, m: 0, s: 1, a: 0, rad: 0 }, display: None };
 
     pub fn var(name: &str, vr: u32, causality: Causality, variability: Variability) -> Variable {
         Variable {
@@ -745,10 +668,7 @@ pub mod testing {
                 unit: Some(NM),
                 ..var("drive[1].torque", 20, C::Input, V::Continuous)
             },
-            Variable {
-                unit: Some(SEC),
-                ..var("time", 0, C::Independent, V::Continuous)
-            },
+            Variable { unit: Some(SEC), ..var("time", 0, C::Independent, V::Continuous) },
             Variable {
                 start: Some(Start::Real(160.0)),
                 min: Some(1.0),
@@ -874,12 +794,7 @@ mod tests {
                 }
                 Event::Empty(e) => {
                     let name = String::from_utf8(e.name().as_ref().to_vec()).unwrap();
-                    out.push((
-                        format!("{}/{name}", path.join("/"))
-                            .trim_start_matches('/')
-                            .to_string(),
-                        attrs(&e),
-                    ));
+                    out.push((format!("{}/{name}", path.join("/")).trim_start_matches('/').to_string(), attrs(&e)));
                 }
                 Event::End(_) => {
                     path.pop();
@@ -895,20 +810,11 @@ mod tests {
         out
     }
 
-    fn all<'a>(
-        els: &'a [(String, BTreeMap<String, String>)],
-        path: &str,
-    ) -> Vec<&'a BTreeMap<String, String>> {
-        els.iter()
-            .filter(|(p, _)| p == path)
-            .map(|(_, a)| a)
-            .collect()
+    fn all<'a>(els: &'a [(String, BTreeMap<String, String>)], path: &str) -> Vec<&'a BTreeMap<String, String>> {
+        els.iter().filter(|(p, _)| p == path).map(|(_, a)| a).collect()
     }
 
-    fn one<'a>(
-        els: &'a [(String, BTreeMap<String, String>)],
-        path: &str,
-    ) -> &'a BTreeMap<String, String> {
+    fn one<'a>(els: &'a [(String, BTreeMap<String, String>)], path: &str) -> &'a BTreeMap<String, String> {
         let found = all(els, path);
         assert_eq!(found.len(), 1, "exactly one {path}");
         found[0]
@@ -923,11 +829,7 @@ mod tests {
         let els = elements(&xml);
         let root = one(&els, "fmiModelDescription");
         assert_eq!(root["fmiVersion"], "2.0");
-        assert_eq!(
-            root["modelName"],
-            Dummy::MODEL_NAME,
-            "escaped and read back"
-        );
+        assert_eq!(root["modelName"], Dummy::MODEL_NAME, "escaped and read back");
         assert_eq!(root["guid"], fmi2_api::guid::<Dummy>());
         assert_eq!(root["variableNamingConvention"], "structured");
         assert!(root["generationTool"].starts_with("fanuc_am100ib "));
@@ -949,14 +851,7 @@ mod tests {
         }
         assert!(all(&els, "fmiModelDescription/ModelExchange").is_empty());
         let de = one(&els, "fmiModelDescription/DefaultExperiment");
-        assert_eq!(
-            (
-                de["startTime"].as_str(),
-                de["stopTime"].as_str(),
-                de["stepSize"].as_str()
-            ),
-            ("0", "2", "0.001")
-        );
+        assert_eq!((de["startTime"].as_str(), de["stopTime"].as_str(), de["stepSize"].as_str()), ("0", "2", "0.001"));
         let cats = all(&els, "fmiModelDescription/LogCategories/Category");
         assert_eq!(cats.len(), fmi2_api::LOG_CATEGORIES.len());
         assert_eq!(cats[0]["name"], fmi2_api::LOG_CATEGORIES[0].0);
@@ -991,13 +886,7 @@ mod tests {
         assert_eq!(names, ["N.m", "rad", "s"]);
         let base = all(&els, "fmiModelDescription/UnitDefinitions/Unit/BaseUnit");
         assert_eq!(base.len(), 3);
-        assert_eq!(
-            base[0]
-                .iter()
-                .map(|(k, v)| format!("{k}={v}"))
-                .collect::<Vec<_>>(),
-            ["kg=1", "m=2", "s=-2"]
-        );
+        assert_eq!(base[0].iter().map(|(k, v)| format!("{k}={v}")).collect::<Vec<_>>(), ["kg=1", "m=2", "s=-2"]);
         assert_eq!(base[1]["rad"], "1");
         let display = one(&els, "fmiModelDescription/UnitDefinitions/Unit/DisplayUnit");
         assert_eq!(display["name"], "deg");
@@ -1009,18 +898,11 @@ mod tests {
     fn variables_in_value_reference_order_with_their_attributes() {
         let els = elements(&render::<Dummy>());
         let svs = all(&els, SV);
-        let vrs: Vec<u32> = svs
-            .iter()
-            .map(|a| a["valueReference"].parse().unwrap())
-            .collect();
+        let vrs: Vec<u32> = svs.iter().map(|a| a["valueReference"].parse().unwrap()).collect();
         assert_eq!(vrs, [0, 5, 7, 8, 9, 20, 21, 30, 31, 32, 40]);
         let time = svs[0];
         assert_eq!(
-            (
-                time["name"].as_str(),
-                time["causality"].as_str(),
-                time["variability"].as_str()
-            ),
+            (time["name"].as_str(), time["causality"].as_str(), time["variability"].as_str()),
             ("time", "independent", "continuous")
         );
         assert!(!time.contains_key("initial"));
@@ -1028,45 +910,24 @@ mod tests {
         assert_eq!(angle["name"], "joint[1].angle");
         assert_eq!(angle["initial"], "exact");
         assert_eq!(angle["description"], "the joint[1].angle");
-        assert!(
-            !svs[8].contains_key("initial"),
-            "initial only written when the table has one"
-        );
+        assert!(!svs[8].contains_key("initial"), "initial only written when the table has one");
 
         let types: Vec<&str> = els
             .iter()
-            .filter_map(|(p, _)| {
-                p.strip_prefix("fmiModelDescription/ModelVariables/ScalarVariable/")
-            })
+            .filter_map(|(p, _)| p.strip_prefix("fmiModelDescription/ModelVariables/ScalarVariable/"))
             .collect();
         assert_eq!(
             types,
-            [
-                "Real", "Real", "Real", "Integer", "Boolean", "Real", "Real", "Real", "Real",
-                "Real", "Real"
-            ]
+            ["Real", "Real", "Real", "Integer", "Boolean", "Real", "Real", "Real", "Real", "Real", "Real"]
         );
         let reals = all(&els, &format!("{SV}/Real"));
-        assert!(
-            !reals[0].contains_key("start"),
-            "independent variable has no start"
-        );
+        assert!(!reals[0].contains_key("start"), "independent variable has no start");
         assert_eq!(reals[1]["start"], "160");
         assert_eq!(reals[1]["min"], "1");
-        assert!(
-            !reals[2].contains_key("start"),
-            "calculated parameter has no start"
-        );
+        assert!(!reals[2].contains_key("start"), "calculated parameter has no start");
+        assert_eq!((reals[3]["unit"].as_str(), reals[3].get("displayUnit")), ("N.m", None));
         assert_eq!(
-            (reals[3]["unit"].as_str(), reals[3].get("displayUnit")),
-            ("N.m", None)
-        );
-        assert_eq!(
-            (
-                reals[5]["unit"].as_str(),
-                reals[5]["displayUnit"].as_str(),
-                reals[5]["start"].as_str()
-            ),
+            (reals[5]["unit"].as_str(), reals[5]["displayUnit"].as_str(), reals[5]["start"].as_str()),
             ("rad", "deg", "0.5")
         );
         assert_eq!(reals[7]["start"].parse::<f64>().unwrap(), 1.0e-3);
@@ -1080,36 +941,20 @@ mod tests {
         let outputs = all(&els, "fmiModelDescription/ModelStructure/Outputs/Unknown");
         let got: Vec<(&str, &str, &str)> = outputs
             .iter()
-            .map(|u| {
-                (
-                    u["index"].as_str(),
-                    u["dependencies"].as_str(),
-                    u["dependenciesKind"].as_str(),
-                )
-            })
+            .map(|u| (u["index"].as_str(), u["dependencies"].as_str(), u["dependenciesKind"].as_str()))
             .collect();
         // joint[1].angle (index 8), motor[1].torque (9) fed through from inputs vr 20, 21
         // at indices 6 and 7, drives.energy (10).
-        assert_eq!(
-            got,
-            [
-                ("8", "", ""),
-                ("9", "6 7", "dependent dependent"),
-                ("10", "", "")
-            ]
-        );
+        assert_eq!(got, [("8", "", ""), ("9", "6 7", "dependent dependent"), ("10", "", "")]);
     }
 
     #[test]
     fn initial_unknowns_follow_fmi2_section_2_2_8() {
         let els = elements(&render::<Dummy>());
-        let iu: Vec<&str> = all(
-            &els,
-            "fmiModelDescription/ModelStructure/InitialUnknowns/Unknown",
-        )
-        .iter()
-        .map(|u| u["index"].as_str())
-        .collect();
+        let iu: Vec<&str> = all(&els, "fmiModelDescription/ModelStructure/InitialUnknowns/Unknown")
+            .iter()
+            .map(|u| u["index"].as_str())
+            .collect();
         // calculated parameter (3), calculated output (9), approx output (10);
         // not the exact output (8), inputs, parameters, the local or time.
         assert_eq!(iu, ["3", "9", "10"]);
@@ -1121,10 +966,7 @@ mod tests {
         use Variability as V;
         let e = |c, v| effective_initial(&var("x", 0, c, v));
         assert_eq!(e(C::Parameter, V::Fixed), Some(Initial::Exact));
-        assert_eq!(
-            e(C::CalculatedParameter, V::Tunable),
-            Some(Initial::Calculated)
-        );
+        assert_eq!(e(C::CalculatedParameter, V::Tunable), Some(Initial::Calculated));
         assert_eq!(e(C::Output, V::Continuous), Some(Initial::Calculated));
         assert_eq!(e(C::Output, V::Constant), Some(Initial::Exact));
         assert_eq!(e(C::Input, V::Continuous), None);
@@ -1137,15 +979,9 @@ mod tests {
         use Variability as V;
         let check = |vars: Vec<Variable>| table_problems(&vars);
         assert!(check(vec![var("u", 1, C::Input, V::Continuous)])[0].contains("needs a start"));
-        assert!(check(vec![Variable {
-            start: Some(Start::Real(1.0)),
-            ..var("y", 1, C::Output, V::Continuous)
-        }])[0]
+        assert!(check(vec![Variable { start: Some(Start::Real(1.0)), ..var("y", 1, C::Output, V::Continuous) }])[0]
             .contains("must not have a start"));
-        assert!(check(vec![Variable {
-            start: Some(Start::Real(1.0)),
-            ..var("p", 1, C::Parameter, V::Continuous)
-        }])[0]
+        assert!(check(vec![Variable { start: Some(Start::Real(1.0)), ..var("p", 1, C::Parameter, V::Continuous) }])[0]
             .contains("not allowed"));
         assert!(check(vec![Variable {
             initial: Some(Initial::Exact),
@@ -1153,89 +989,37 @@ mod tests {
             ..var("u", 1, C::Input, V::Continuous)
         }])[0]
             .contains("initial Exact is not allowed"));
-        let p = Variable {
-            start: Some(Start::Real(0.0)),
-            ..var("p", 1, C::Parameter, V::Fixed)
-        };
+        let p = Variable { start: Some(Start::Real(0.0)), ..var("p", 1, C::Parameter, V::Fixed) };
         assert!(check(vec![
             p.clone(),
-            Variable {
-                input_dependencies: vec![1],
-                ..var("y", 2, C::Output, V::Continuous)
-            }
+            Variable { input_dependencies: vec![1], ..var("y", 2, C::Output, V::Continuous) }
         ])[0]
             .contains("not an input"));
+        assert!(check(vec![p.clone(), Variable { value_reference: 0, ..p.clone() }])
+            .iter()
+            .any(|m| m.contains("not unique")));
+        assert!(check(vec![Variable { name: "1x".into(), ..p.clone() }])[0].contains("structured name"));
+        let other_rad = Unit { display: None, ..RAD };
         assert!(check(vec![
-            p.clone(),
-            Variable {
-                value_reference: 0,
-                ..p.clone()
-            }
-        ])
-        .iter()
-        .any(|m| m.contains("not unique")));
-        assert!(check(vec![Variable {
-            name: "1x".into(),
-            ..p.clone()
-        }])[0]
-            .contains("structured name"));
-        let other_rad = Unit {
-            display: None,
-            ..RAD
-        };
-        assert!(check(vec![
-            Variable {
-                unit: Some(RAD),
-                ..var("a", 1, C::Output, V::Continuous)
-            },
-            Variable {
-                unit: Some(other_rad),
-                ..var("b", 2, C::Output, V::Continuous)
-            },
+            Variable { unit: Some(RAD), ..var("a", 1, C::Output, V::Continuous) },
+            Variable { unit: Some(other_rad), ..var("b", 2, C::Output, V::Continuous) },
         ])[0]
             .contains("defined differently"));
     }
 
     #[test]
     fn structured_names() {
-        for ok in [
-            "time",
-            "drive[1].torque",
-            "tcp.vx",
-            "a[1,2].b_c",
-            "der(x)",
-            "der(a.b,2)",
-            "'quoted name'",
-        ] {
+        for ok in ["time", "drive[1].torque", "tcp.vx", "a[1,2].b_c", "der(x)", "der(a.b,2)", "'quoted name'"] {
             assert!(structured_name_ok(ok), "{ok}");
         }
-        for bad in [
-            "",
-            "1a",
-            "a..b",
-            "a[]",
-            "a[x]",
-            "a.",
-            "drive[1]torque",
-            "a b",
-        ] {
+        for bad in ["", "1a", "a..b", "a[]", "a[x]", "a.", "drive[1]torque", "a b"] {
             assert!(!structured_name_ok(bad), "{bad}");
         }
     }
 
     #[test]
     fn doubles_round_trip() {
-        for x in [
-            0.0,
-            1.0,
-            -0.5,
-            1e-3,
-            57.29577951308232,
-            1e300,
-            5e-324,
-            f64::MAX,
-            0.1 + 0.2,
-        ] {
+        for x in [0.0, 1.0, -0.5, 1e-3, 57.29577951308232, 1e300, 5e-324, f64::MAX, 0.1 + 0.2] {
             assert_eq!(xml_double(x).parse::<f64>().unwrap(), x);
         }
         assert_eq!(xml_double(1.0), "1");

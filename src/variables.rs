@@ -108,8 +108,10 @@ impl Variable {
     pub fn settable_before_init(&self) -> bool {
         match self.causality {
             Causality::Input | Causality::Parameter => self.variability != Variability::Constant,
-            _ => matches!(self.initial, Some(Initial::Exact) | Some(Initial::Approx))
-                && self.variability != Variability::Constant,
+            _ => {
+                matches!(self.initial, Some(Initial::Exact) | Some(Initial::Approx))
+                    && self.variability != Variability::Constant
+            }
         }
     }
 

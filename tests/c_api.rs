@@ -120,7 +120,8 @@ impl FmuModel for Dummy {
     }
 
     fn new() -> Self {
-        let mut d = Dummy { t: 0.0, x: 0.1, v: 0.0, f: 0.0, k: 10.0, m: 1.0, damped: false, nsub: 10, a: 0.0, steps: 0 };
+        let mut d =
+            Dummy { t: 0.0, x: 0.1, v: 0.0, f: 0.0, k: 10.0, m: 1.0, damped: false, nsub: 10, a: 0.0, steps: 0 };
         d.a = d.accel(d.x, d.v);
         d
     }
@@ -209,7 +210,10 @@ impl FmuModel for Dummy {
             panic!("boom at t = {time}");
         }
         if self.f.abs() >= HUGE_FORCE {
-            return StepOutcome::Discarded { last_successful_time: self.t, reason: format!("force {} too large", self.f) };
+            return StepOutcome::Discarded {
+                last_successful_time: self.t,
+                reason: format!("force {} too large", self.f),
+            };
         }
         let h = step / self.nsub as f64;
         for _ in 0..self.nsub {
@@ -452,12 +456,7 @@ fn log_categories_are_published() {
     assert!(LOG_CATEGORIES.iter().all(|c| !c.1.is_empty()));
 }
 
-fn instantiate_raw(
-    name: fmi2String,
-    ty: fmi2Type,
-    guid: fmi2String,
-    f: *const fmi2CallbackFunctions,
-) -> fmi2Component {
+fn instantiate_raw(name: fmi2String, ty: fmi2Type, guid: fmi2String, f: *const fmi2CallbackFunctions) -> fmi2Component {
     unsafe { api::instantiate::<D>(name, ty, guid, null(), f, 0, 0) }
 }
 
@@ -695,7 +694,10 @@ fn setup_experiment_checks_and_start_time() {
 fn null_arguments_are_refused_with_their_name() {
     type Case = (&'static str, Box<dyn Fn(&Fmu) -> fmi2Status>);
     let cases: Vec<Case> = vec![
-        ("fmi2GetReal: vr is NULL (nvr = 2)", Box::new(|f| unsafe { api::get_real::<D>(f.c, null(), 2, [0.0; 2].as_mut_ptr()) })),
+        (
+            "fmi2GetReal: vr is NULL (nvr = 2)",
+            Box::new(|f| unsafe { api::get_real::<D>(f.c, null(), 2, [0.0; 2].as_mut_ptr()) }),
+        ),
         ("fmi2GetReal: value is NULL (nvr = 1)", Box::new(|f| unsafe { api::get_real::<D>(f.c, &X, 1, null_mut()) })),
         ("fmi2SetReal: vr is NULL", Box::new(|f| unsafe { api::set_real::<D>(f.c, null(), 1, &1.0) })),
         ("fmi2SetReal: value is NULL", Box::new(|f| unsafe { api::set_real::<D>(f.c, &F, 1, null()) })),
@@ -705,35 +707,58 @@ fn null_arguments_are_refused_with_their_name() {
         ("fmi2GetFMUstate: FMUstate is NULL", Box::new(|f| unsafe { api::get_fmu_state::<D>(f.c, null_mut()) })),
         ("fmi2SetFMUstate: FMU state is NULL", Box::new(|f| f.set_state(null_mut()))),
         ("fmi2FreeFMUstate: FMUstate is NULL", Box::new(|f| unsafe { api::free_fmu_state::<D>(f.c, null_mut()) })),
-        ("fmi2SerializedFMUstateSize: size is NULL", Box::new(|f| {
-            let mut s = null_mut();
-            f.get_state(&mut s);
-            unsafe { api::serialized_fmu_state_size::<D>(f.c, s, null_mut()) }
-        })),
-        ("fmi2SerializedFMUstateSize: FMU state is NULL", Box::new(|f| {
-            let mut n = 0;
-            unsafe { api::serialized_fmu_state_size::<D>(f.c, null_mut(), &mut n) }
-        })),
-        ("fmi2SerializeFMUstate: serializedState is NULL", Box::new(|f| {
-            let mut s = null_mut();
-            f.get_state(&mut s);
-            let mut n = 0;
-            unsafe { api::serialized_fmu_state_size::<D>(f.c, s, &mut n) };
-            unsafe { api::serialize_fmu_state::<D>(f.c, s, null_mut(), n) }
-        })),
-        ("fmi2DeSerializeFMUstate: serializedState is NULL", Box::new(|f| {
-            let mut s = null_mut();
-            unsafe { api::de_serialize_fmu_state::<D>(f.c, null(), 10, &mut s) }
-        })),
-        ("fmi2DeSerializeFMUstate: FMUstate is NULL", Box::new(|f| unsafe {
-            api::de_serialize_fmu_state::<D>(f.c, [0 as c_char; 4].as_ptr(), 4, null_mut())
-        })),
-        ("fmi2GetRealStatus: value is NULL", Box::new(|f| unsafe { api::get_real_status::<D>(f.c, fmi2LastSuccessfulTime, null_mut()) })),
-        ("fmi2GetStatus: value is NULL", Box::new(|f| unsafe { api::get_status::<D>(f.c, fmi2DoStepStatus, null_mut()) })),
-        ("fmi2SetDebugLogging: categories is NULL (nCategories = 2)", Box::new(|f| unsafe { api::set_debug_logging::<D>(f.c, 1, 2, null()) })),
-        ("fmi2SetDebugLogging: categories[1] is NULL", Box::new(|f| unsafe {
-            api::set_debug_logging::<D>(f.c, 1, 2, [c"logAll".as_ptr(), null()].as_ptr())
-        })),
+        (
+            "fmi2SerializedFMUstateSize: size is NULL",
+            Box::new(|f| {
+                let mut s = null_mut();
+                f.get_state(&mut s);
+                unsafe { api::serialized_fmu_state_size::<D>(f.c, s, null_mut()) }
+            }),
+        ),
+        (
+            "fmi2SerializedFMUstateSize: FMU state is NULL",
+            Box::new(|f| {
+                let mut n = 0;
+                unsafe { api::serialized_fmu_state_size::<D>(f.c, null_mut(), &mut n) }
+            }),
+        ),
+        (
+            "fmi2SerializeFMUstate: serializedState is NULL",
+            Box::new(|f| {
+                let mut s = null_mut();
+                f.get_state(&mut s);
+                let mut n = 0;
+                unsafe { api::serialized_fmu_state_size::<D>(f.c, s, &mut n) };
+                unsafe { api::serialize_fmu_state::<D>(f.c, s, null_mut(), n) }
+            }),
+        ),
+        (
+            "fmi2DeSerializeFMUstate: serializedState is NULL",
+            Box::new(|f| {
+                let mut s = null_mut();
+                unsafe { api::de_serialize_fmu_state::<D>(f.c, null(), 10, &mut s) }
+            }),
+        ),
+        (
+            "fmi2DeSerializeFMUstate: FMUstate is NULL",
+            Box::new(|f| unsafe { api::de_serialize_fmu_state::<D>(f.c, [0 as c_char; 4].as_ptr(), 4, null_mut()) }),
+        ),
+        (
+            "fmi2GetRealStatus: value is NULL",
+            Box::new(|f| unsafe { api::get_real_status::<D>(f.c, fmi2LastSuccessfulTime, null_mut()) }),
+        ),
+        (
+            "fmi2GetStatus: value is NULL",
+            Box::new(|f| unsafe { api::get_status::<D>(f.c, fmi2DoStepStatus, null_mut()) }),
+        ),
+        (
+            "fmi2SetDebugLogging: categories is NULL (nCategories = 2)",
+            Box::new(|f| unsafe { api::set_debug_logging::<D>(f.c, 1, 2, null()) }),
+        ),
+        (
+            "fmi2SetDebugLogging: categories[1] is NULL",
+            Box::new(|f| unsafe { api::set_debug_logging::<D>(f.c, 1, 2, [c"logAll".as_ptr(), null()].as_ptr()) }),
+        ),
     ];
     for (needle, f) in cases {
         let fmu = in_state(State::StepComplete);
@@ -757,7 +782,10 @@ fn unknown_value_references_and_wrong_types() {
     let mut s: fmi2String = null();
     fmu.refused(unsafe { api::get_string::<D>(fmu.c, &X, 1, &mut s) }, "fmi2GetString: unknown value reference 0");
     let fmu = in_state(State::StepComplete);
-    fmu.refused(unsafe { api::set_string::<D>(fmu.c, &F, 1, &c"a".as_ptr()) }, "fmi2SetString: unknown value reference 2");
+    fmu.refused(
+        unsafe { api::set_string::<D>(fmu.c, &F, 1, &c"a".as_ptr()) },
+        "fmi2SetString: unknown value reference 2",
+    );
 }
 
 #[test]
@@ -776,7 +804,10 @@ fn causality_and_variability_rules_for_set() {
     assert_eq!(fmu.set_real(&[F, M], &[3.0, 2.0]), fmi2OK);
     fmu.refused(fmu.set_real(&[X], &[1.0]), "variable 'x' (value reference 0, causality Output, variability Continuous) cannot be set in state StepComplete");
     let fmu = in_state(State::StepComplete);
-    fmu.refused(fmu.set_real(&[K], &[1.0]), "variable 'k' (value reference 3, causality Parameter, variability Fixed) cannot be set in state StepComplete");
+    fmu.refused(
+        fmu.set_real(&[K], &[1.0]),
+        "variable 'k' (value reference 3, causality Parameter, variability Fixed) cannot be set in state StepComplete",
+    );
     let fmu = in_state(State::StepComplete);
     fmu.refused(fmu.set_boolean(&[DAMPED], &[1]), "variable 'damped'");
     let fmu = in_state(State::StepComplete);
@@ -801,7 +832,10 @@ fn a_refused_multi_value_set_changes_nothing() {
     fmu.refused(fmu.set_real(&[F, K, X, K, M], &[1.0, 7.0, 0.5, -1.0, 3.0]), "fmi2SetReal: k = -1 must be >= 0");
     assert_eq!(fmu.state(), State::Error);
     let after = fmu.get_real(&[X, F, K, M]).1;
-    assert_eq!(before.iter().map(|x| x.to_bits()).collect::<Vec<_>>(), after.iter().map(|x| x.to_bits()).collect::<Vec<_>>());
+    assert_eq!(
+        before.iter().map(|x| x.to_bits()).collect::<Vec<_>>(),
+        after.iter().map(|x| x.to_bits()).collect::<Vec<_>>()
+    );
 
     // Rejected by the layer (a forbidden vr at the end): nothing applied either.
     let fmu = in_state(State::StepComplete);
@@ -844,7 +878,10 @@ fn errors_are_always_sent_debug_messages_only_when_enabled() {
     fmu.clear();
     fmu.run(1, 0.1);
     let msgs = fmu.messages();
-    assert!(msgs.iter().any(|m| m.category == "logCalls" && m.text.starts_with("fmi2DoStep(currentCommunicationPoint=0.2")), "{msgs:?}");
+    assert!(
+        msgs.iter().any(|m| m.category == "logCalls" && m.text.starts_with("fmi2DoStep(currentCommunicationPoint=0.2")),
+        "{msgs:?}"
+    );
     assert!(msgs.iter().any(|m| m.category == "logCalls" && m.text == "fmi2GetReal(vr=[0], nvr=1)"), "{msgs:?}");
     assert_eq!(fmu.debug_logging(false, &[]), fmi2OK);
     fmu.clear();
@@ -869,7 +906,9 @@ fn unknown_log_category_is_an_error_naming_it() {
 
 #[test]
 fn do_step_argument_checks() {
-    for (h, needle) in [(0.0, "must be > 0 and finite, got 0"), (-0.1, "got -0.1"), (f64::NAN, "got NaN"), (f64::INFINITY, "got inf")] {
+    for (h, needle) in
+        [(0.0, "must be > 0 and finite, got 0"), (-0.1, "got -0.1"), (f64::NAN, "got NaN"), (f64::INFINITY, "got inf")]
+    {
         let fmu = in_state(State::StepComplete);
         fmu.refused(fmu.step(0.0, h), needle);
     }
@@ -1046,7 +1085,10 @@ fn fmu_state_restores_the_fmi_state_too() {
 fn a_state_of_another_fmu_or_garbage_is_refused() {
     let fmu = in_state(State::StepComplete);
     let mut garbage = [0u128; 8];
-    fmu.refused(fmu.set_state(garbage.as_mut_ptr() as fmi2FMUstate), "fmi2SetFMUstate: FMU state was not created by this FMU");
+    fmu.refused(
+        fmu.set_state(garbage.as_mut_ptr() as fmi2FMUstate),
+        "fmi2SetFMUstate: FMU state was not created by this FMU",
+    );
 }
 
 #[test]
@@ -1226,7 +1268,8 @@ fn the_export_macro_forwards_with_the_standard_signatures() {
         fmi2Boolean,
     ) -> fmi2Component = fmi2Instantiate;
     let _: unsafe extern "C" fn(fmi2Component, fmi2Real, fmi2Real, fmi2Boolean) -> fmi2Status = fmi2DoStep;
-    let _: unsafe extern "C" fn(fmi2Component, *const fmi2ValueReference, usize, *mut fmi2Real) -> fmi2Status = fmi2GetReal;
+    let _: unsafe extern "C" fn(fmi2Component, *const fmi2ValueReference, usize, *mut fmi2Real) -> fmi2Status =
+        fmi2GetReal;
     let _: unsafe extern "C" fn(fmi2Component, *const fmi2Byte, usize, *mut fmi2FMUstate) -> fmi2Status =
         fmi2DeSerializeFMUstate;
     let _: unsafe extern "C" fn(fmi2Component, fmi2StatusKind, *mut fmi2Boolean) -> fmi2Status = fmi2GetBooleanStatus;

@@ -54,7 +54,8 @@ fn exit<M: FmuModel>(f: &Inst<M>) -> fanuc_am100ib::fmi2::types::fmi2Status {
 #[test]
 fn committed_model_description_is_current() {
     let path = concat!(env!("CARGO_MANIFEST_DIR"), "/modelDescription/FanucAM100iBController.xml");
-    let committed = std::fs::read_to_string(path).unwrap_or_else(|e| panic!("cannot read {path} ({e}): run build/fmu and commit it"));
+    let committed = std::fs::read_to_string(path)
+        .unwrap_or_else(|e| panic!("cannot read {path} ({e}): run build/fmu and commit it"));
     assert!(
         committed == render::<ControllerFmu>(),
         "modelDescription/FanucAM100iBController.xml is stale: the variable table changed; run build/fmu and commit the file"
@@ -65,9 +66,22 @@ fn committed_model_description_is_current() {
 fn controller_variable_table_follows_fmi2() {
     assert_eq!(problems::<ControllerFmu>(), Vec::<String>::new());
     let names: Vec<String> = ControllerFmu::variables().into_iter().map(|v| v.name).collect();
-    for n in ["drive[6].torque", "joint[1].angle", "joint[6].speed", "reference[3].angle", "reference[3].speed", "tracking[2].error",
-        "trajectory.experiment", "trajectory.start[1]", "trajectory.stop[6]", "trajectory.override", "trajectory.dwellBefore",
-        "trajectory.dwellAfter", "control.bandwidth", "trajectory.duration"] {
+    for n in [
+        "drive[6].torque",
+        "joint[1].angle",
+        "joint[6].speed",
+        "reference[3].angle",
+        "reference[3].speed",
+        "tracking[2].error",
+        "trajectory.experiment",
+        "trajectory.start[1]",
+        "trajectory.stop[6]",
+        "trajectory.override",
+        "trajectory.dwellBefore",
+        "trajectory.dwellAfter",
+        "control.bandwidth",
+        "trajectory.duration",
+    ] {
         assert!(names.iter().any(|x| x == n), "{n} missing");
     }
 }
@@ -79,9 +93,15 @@ fn closed_loop() -> (Vec6, Vec6, f64) {
     let robot = Inst::<RobotFmu>::new("robot");
     let params = RobotParams::default();
     let trajectory = Trajectory::experiment(1, max_speeds(&params), 1.0, 0.1, 0.5).unwrap();
-    let reference = Controller { trajectory: trajectory.clone(), law: ComputedTorque::new(&params, Gains::default()).unwrap() };
-    let (angles, speeds, torques) = (vrs::<RobotFmu>("joint[{}].angle"), vrs::<RobotFmu>("joint[{}].speed"), vrs::<RobotFmu>("drive[{}].torque"));
-    let (c_angles, c_speeds, c_torques) = (vrs::<ControllerFmu>("joint[{}].angle"), vrs::<ControllerFmu>("joint[{}].speed"), vrs::<ControllerFmu>("drive[{}].torque"));
+    let reference =
+        Controller { trajectory: trajectory.clone(), law: ComputedTorque::new(&params, Gains::default()).unwrap() };
+    let (angles, speeds, torques) =
+        (vrs::<RobotFmu>("joint[{}].angle"), vrs::<RobotFmu>("joint[{}].speed"), vrs::<RobotFmu>("drive[{}].torque"));
+    let (c_angles, c_speeds, c_torques) = (
+        vrs::<ControllerFmu>("joint[{}].angle"),
+        vrs::<ControllerFmu>("joint[{}].speed"),
+        vrs::<ControllerFmu>("drive[{}].torque"),
+    );
     init(&ctrl);
     init(&robot);
     assert_eq!(robot.set_real(&angles, trajectory.start().as_slice()), fmi2OK, "{}", robot.last());
@@ -165,7 +185,9 @@ fn parameters_duration_refusals_and_serialized_state() {
         assert_eq!(inst.set_real(&angles, &[0.01, -0.5, 0.02, 0.0, 1.3, 0.1]), fmi2OK);
         assert_eq!(inst.step(H), fmi2OK);
     }
-    assert_eq!(f.get_real(&torques).1.iter().map(|x| x.to_bits()).collect::<Vec<_>>(),
-               g.get_real(&torques).1.iter().map(|x| x.to_bits()).collect::<Vec<_>>());
+    assert_eq!(
+        f.get_real(&torques).1.iter().map(|x| x.to_bits()).collect::<Vec<_>>(),
+        g.get_real(&torques).1.iter().map(|x| x.to_bits()).collect::<Vec<_>>()
+    );
     assert_eq!(f.time(), g.time());
 }

@@ -31,7 +31,11 @@ impl Subject for ControllerFmu {
 }
 
 fn vr(name: &str) -> u32 {
-    ControllerFmu::variables().into_iter().find(|v| v.name == name).unwrap_or_else(|| panic!("no {name}")).value_reference
+    ControllerFmu::variables()
+        .into_iter()
+        .find(|v| v.name == name)
+        .unwrap_or_else(|| panic!("no {name}"))
+        .value_reference
 }
 
 #[test]

@@ -200,7 +200,9 @@ fn energy_is_conserved_without_friction_stops_or_input() {
     let sys = conservative_system();
     let q0 = controller_to_physical(&Vec6::new(0.3, -0.6, 0.4, 0.9, 1.2, -0.5));
     let mut state = State::at_rest(q0, Vec6::new(0.5, 0.0, 0.0, 1.0, -1.0, 2.0));
-    let energy = |s: &State| kinetic_energy(&sys.model, &s.theta, &s.theta_dot) + potential_energy(&sys.params, &sys.model, &s.theta);
+    let energy = |s: &State| {
+        kinetic_energy(&sys.model, &s.theta, &s.theta_dot) + potential_energy(&sys.params, &sys.model, &s.theta)
+    };
     let e0 = energy(&state);
     let (mut max_kinetic, mut max_drift) = (0.0f64, 0.0f64);
     let h = fanuc_am100ib::fmu::DEFAULT_SOLVER_STEP;
@@ -211,7 +213,10 @@ fn energy_is_conserved_without_friction_stops_or_input() {
         max_drift = max_drift.max((energy(&state) - e0).abs());
     }
     // Relative to the largest kinetic energy reached: the energy that changed form.
-    eprintln!("energy drift over 10 s: {max_drift:.3e} J of {max_kinetic:.1} J peak kinetic energy ({:.2e} relative)", max_drift / max_kinetic);
+    eprintln!(
+        "energy drift over 10 s: {max_drift:.3e} J of {max_kinetic:.1} J peak kinetic energy ({:.2e} relative)",
+        max_drift / max_kinetic
+    );
     assert!(max_kinetic > 10.0, "the arm must really swing ({max_kinetic} J)");
     assert!(max_drift < 1e-6 * max_kinetic, "drift {max_drift} J of {max_kinetic} J");
 }
@@ -226,9 +231,14 @@ fn energy_books(hard_stops: bool, h: f64) -> (f64, f64, f64) {
     let q0 = controller_to_physical(&Vec6::new(0.0, 1.4, 0.0, 0.0, 1.5, 0.0));
     let mut state = State::at_rest(q0, Vec6::zeros());
     // The stops' spring energy is part of their work, not of the potential energy.
-    let energy = |s: &State| kinetic_energy(&sys.model, &s.theta, &s.theta_dot) + potential_energy(&sys.params, &sys.model, &s.theta);
+    let energy = |s: &State| {
+        kinetic_energy(&sys.model, &s.theta, &s.theta_dot) + potential_energy(&sys.params, &sys.model, &s.theta)
+    };
     let e0 = energy(&state);
-    let inputs = MotorInputs { drive_torque: Vec6::new(1.0, 1.5, -0.5, 0.3, 0.2, 0.1), friction_torque: Vec6::new(0.0, -0.2, 0.1, 0.0, 0.0, 0.0) };
+    let inputs = MotorInputs {
+        drive_torque: Vec6::new(1.0, 1.5, -0.5, 0.3, 0.2, 0.1),
+        friction_torque: Vec6::new(0.0, -0.2, 0.1, 0.0, 0.0, 0.0),
+    };
     advance(&sys, &mut state, 0.0, 2.0, h, &inputs).unwrap();
     (state.drive_work - state.friction_loss + state.stop_work, energy(&state) - e0, state.stop_work)
 }
@@ -259,7 +269,8 @@ fn rk4_converges_at_fourth_order_and_the_default_step_is_accurate() {
     let q0 = controller_to_physical(&Vec6::new(0.5, -0.3, 0.4, 0.8, 0.6, -0.4));
     // Motor torques that roughly hold the start pose, plus a push on every axis.
     let hold = inverse_dynamics(&sys.model, &q0, &Vec6::zeros(), &Vec6::zeros());
-    let drive_torque = Vec6::from_fn(|i, _| hold[i] / sys.params.drives[i].ratio + [0.1, 0.1, 0.1, 0.02, 0.02, 0.01][i]);
+    let drive_torque =
+        Vec6::from_fn(|i, _| hold[i] / sys.params.drives[i].ratio + [0.1, 0.1, 0.1, 0.02, 0.02, 0.01][i]);
     let inputs = MotorInputs { drive_torque, friction_torque: Vec6::zeros() };
     let run = |h: f64| {
         let mut s = State::at_rest(q0, Vec6::zeros());
@@ -299,4 +310,3 @@ fn integration_lands_exactly_on_the_end_time_and_repeats_to_the_bit() {
     assert!((a.theta_dot - d.theta_dot).amax() > 0.0);
     let _ = Mat6::zeros();
 }
-

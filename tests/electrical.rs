@@ -46,7 +46,13 @@ fn run_2s(p: RobotParams) -> Books {
         max_w = max_w.sup(&w);
         min_w = min_w.inf(&w);
     }
-    Books { drive_work: s.drive_work, copper_loss: s.copper_loss, electrical_energy: s.electrical_energy, max_motor_speed: max_w, min_motor_speed: min_w }
+    Books {
+        drive_work: s.drive_work,
+        copper_loss: s.copper_loss,
+        electrical_energy: s.electrical_energy,
+        max_motor_speed: max_w,
+        min_motor_speed: min_w,
+    }
 }
 
 #[test]
@@ -55,7 +61,13 @@ fn electrical_energy_is_drive_work_plus_copper_loss() {
     // The run must exercise the model: motors turning both ways, the arm taking and
     // giving back work, copper loss a real share of the electrical energy.
     for i in 0..6 {
-        assert!(b.max_motor_speed[i] > 1.0 && b.min_motor_speed[i] < -1.0, "motor {} must reverse: {} .. {}", i + 1, b.min_motor_speed[i], b.max_motor_speed[i]);
+        assert!(
+            b.max_motor_speed[i] > 1.0 && b.min_motor_speed[i] < -1.0,
+            "motor {} must reverse: {} .. {}",
+            i + 1,
+            b.min_motor_speed[i],
+            b.max_motor_speed[i]
+        );
     }
     assert!(b.copper_loss > 1.0 && b.drive_work.abs() > 1.0, "{} J copper, {} J work", b.copper_loss, b.drive_work);
     let scale = b.electrical_energy.abs().max(b.copper_loss).max(b.drive_work.abs());
@@ -81,12 +93,20 @@ fn a_back_emf_constant_off_kt_scales_the_converted_work() {
     p.motors.iter_mut().for_each(|m| m.back_emf_constant = 1.1 * m.torque_constant);
     let b = run_2s(p);
     let expected = 1.1 * b.drive_work + b.copper_loss;
-    assert!((b.electrical_energy - expected).abs() < 1e-9 * expected.abs().max(b.copper_loss), "{} vs {expected}", b.electrical_energy);
+    assert!(
+        (b.electrical_energy - expected).abs() < 1e-9 * expected.abs().max(b.copper_loss),
+        "{} vs {expected}",
+        b.electrical_energy
+    );
     assert!((b.electrical_energy - (b.drive_work + b.copper_loss)).abs() > 1e-3 * b.drive_work.abs());
 }
 
 fn vr(name: &str) -> u32 {
-    RobotFmu::variables().into_iter().find(|v| v.name == name).unwrap_or_else(|| panic!("no variable {name}")).value_reference
+    RobotFmu::variables()
+        .into_iter()
+        .find(|v| v.name == name)
+        .unwrap_or_else(|| panic!("no variable {name}"))
+        .value_reference
 }
 
 fn get(m: &RobotFmu, name: &str) -> f64 {

@@ -80,7 +80,9 @@ fn run(no: usize, master: Master) -> Run {
     let controller = Controller { trajectory, law: ComputedTorque::new(&params, Gains::default()).unwrap() };
     let start = *controller.trajectory.start();
     let mut state = State::at_rest(controller_to_physical(&start), Vec6::zeros());
-    let energy = |s: &State| (kinetic_energy(&system.model, &s.theta, &s.theta_dot), potential_energy(&params, &system.model, &s.theta));
+    let energy = |s: &State| {
+        (kinetic_energy(&system.model, &s.theta, &s.theta_dot), potential_energy(&params, &system.model, &s.theta))
+    };
     let (ke0, pe0) = energy(&state);
     let steps = (controller.trajectory.duration() / PERIOD).ceil() as usize;
     let mut r = Run {
@@ -110,7 +112,8 @@ fn run(no: usize, master: Master) -> Run {
         r.max_tracking_error_deg = r.max_tracking_error_deg.max(error.abs().max().to_degrees());
         for i in 0..6 {
             let lim = &params.limits[i];
-            r.limit_excursion_deg = r.limit_excursion_deg.max((angle[i] - lim.upper).max(lim.lower - angle[i]).to_degrees());
+            r.limit_excursion_deg =
+                r.limit_excursion_deg.max((angle[i] - lim.upper).max(lim.lower - angle[i]).to_degrees());
         }
         let (ke, pe) = energy(&state);
         let change = (ke - ke0) + (pe - pe0);
@@ -141,7 +144,19 @@ fn check_and_report(master: Master) {
     eprintln!("{master:?} master, 1 ms zero-order hold, 100 % override, default gains");
     eprintln!(
         "{:>3} {:>7} {:>7} {:>10} {:>10} | {:>49} | {:>9} {:>9} {:>9} {:>9} {:>9} {:>9} {:>9}",
-        "no", "move s", "total s", "track deg", "final deg", "peak motor torque J1..J6 (N.m)", "drive J", "friction", "dPE J", "balance", "limit deg", "elec J", "copper J"
+        "no",
+        "move s",
+        "total s",
+        "track deg",
+        "final deg",
+        "peak motor torque J1..J6 (N.m)",
+        "drive J",
+        "friction",
+        "dPE J",
+        "balance",
+        "limit deg",
+        "elec J",
+        "copper J"
     );
     for no in 1..=EXPERIMENT_COUNT {
         let r = run(no, master);
@@ -162,7 +177,11 @@ fn check_and_report(master: Master) {
             r.copper_loss
         );
         assert!(r.final_error_deg.max() < FINAL_ERROR_DEG, "experiment {no}: final error {} deg", r.final_error_deg);
-        assert!(r.max_tracking_error_deg < TRACKING_ERROR_DEG, "experiment {no}: tracking error {} deg", r.max_tracking_error_deg);
+        assert!(
+            r.max_tracking_error_deg < TRACKING_ERROR_DEG,
+            "experiment {no}: tracking error {} deg",
+            r.max_tracking_error_deg
+        );
         assert!(r.limit_excursion_deg <= 0.0, "experiment {no}: {} deg past a joint limit", r.limit_excursion_deg);
         assert_eq!(r.stop_work, 0.0, "experiment {no} touched a hard stop");
         assert!(r.worst_balance < ENERGY_TOLERANCE, "experiment {no}: energy balance off by {}", r.worst_balance);
@@ -171,7 +190,10 @@ fn check_and_report(master: Master) {
         assert!(r.friction_loss > 0.0);
         // The motors' electrical side: electrical energy = drive work + copper losses.
         let books = r.electrical_energy - (r.drive_work + r.copper_loss);
-        assert!(books.abs() < ENERGY_TOLERANCE * r.electrical_energy.abs().max(r.copper_loss), "experiment {no}: electrical books off by {books} J");
+        assert!(
+            books.abs() < ENERGY_TOLERANCE * r.electrical_energy.abs().max(r.copper_loss),
+            "experiment {no}: electrical books off by {books} J"
+        );
     }
 }
 

@@ -35,7 +35,10 @@ fn fuzz<M: Fuzzed>(seed: u64, n: u64, limit: Option<Duration>) -> (Stats, Durati
         let bytes = sequence_bytes(seed, i);
         let stats = std::panic::catch_unwind(|| run_sequence::<M>(&bytes)).unwrap_or_else(|e| {
             let msg = e.downcast_ref::<String>().cloned().unwrap_or_default();
-            panic!("{}: sequence {i} of seed {seed:#x} failed (rerun: FUZZ_SEED={seed} and index {i}):\n{msg}", M::MODEL_IDENTIFIER)
+            panic!(
+                "{}: sequence {i} of seed {seed:#x} failed (rerun: FUZZ_SEED={seed} and index {i}):\n{msg}",
+                M::MODEL_IDENTIFIER
+            )
         });
         total.add(&stats);
         if limit.is_some_and(|l| start.elapsed() >= l) {
@@ -70,7 +73,13 @@ fn long_run<M: Fuzzed>() {
     let limit = env_u64("FUZZ_SECONDS").map(Duration::from_secs);
     let seed = env_u64("FUZZ_SEED").unwrap_or(SEED ^ 0xFFFF);
     let (stats, took) = fuzz::<M>(seed, n, limit);
-    println!("long fuzz run of {}: seed {seed:#x}, {} sequences, {} calls in {:.1} s: {stats:?}", M::MODEL_IDENTIFIER, stats.sequences, stats.calls, took.as_secs_f64());
+    println!(
+        "long fuzz run of {}: seed {seed:#x}, {} sequences, {} calls in {:.1} s: {stats:?}",
+        M::MODEL_IDENTIFIER,
+        stats.sequences,
+        stats.calls,
+        took.as_secs_f64()
+    );
 }
 
 #[test]

@@ -61,17 +61,19 @@ fn allocations_in(f: impl FnOnce()) -> usize {
 #[test]
 fn the_counter_sees_allocations() {
     assert!(allocations_in(|| drop(std::hint::black_box(vec![1u8; 16]))) >= 1);
-    assert_eq!(allocations_in(|| {
-        std::hint::black_box([0u8; 16]);
-    }), 0);
+    assert_eq!(
+        allocations_in(|| {
+            std::hint::black_box([0u8; 16]);
+        }),
+        0
+    );
 }
 
 #[test]
 fn set_inputs_step_get_outputs_allocates_nothing() {
     let fmu = Fmu::initialized("no-alloc");
-    let inputs: Vec<u32> = (1..=6)
-        .flat_map(|i| [vr_of(&format!("drive[{i}].torque")), vr_of(&format!("drive[{i}].friction"))])
-        .collect();
+    let inputs: Vec<u32> =
+        (1..=6).flat_map(|i| [vr_of(&format!("drive[{i}].torque")), vr_of(&format!("drive[{i}].friction"))]).collect();
     let outputs = real_vrs();
     let mut values = vec![0.0; inputs.len()];
     let mut out = vec![0.0; outputs.len()];

@@ -28,7 +28,9 @@ fn torque(i: usize) -> u32 {
 /// Value references of the twelve inputs and a set of moderate input values.
 fn inputs(seed: f64) -> (Vec<u32>, Vec<f64>) {
     let vrs: Vec<u32> = (1..=6).map(torque).chain((1..=6).map(|i| vr_of(&format!("drive[{i}].friction")))).collect();
-    let values = (0..12).map(|k| if k < 6 { seed * (0.5 + 0.3 * k as f64) * if k % 2 == 0 { 1.0 } else { -1.0 } } else { -0.01 * seed }).collect();
+    let values = (0..12)
+        .map(|k| if k < 6 { seed * (0.5 + 0.3 * k as f64) * if k % 2 == 0 { 1.0 } else { -1.0 } } else { -0.01 * seed })
+        .collect();
     (vrs, values)
 }
 
@@ -126,7 +128,8 @@ fn a_real_is_settable_exactly_where_the_table_says() {
         let f = in_state(state);
         // Reference values: read in a state that allows it (the Error state
         // for Instantiated, where reading is not allowed).
-        let reference = in_state(if state == State::Instantiated { State::InitializationMode } else { state }).all_real_bits();
+        let reference =
+            in_state(if state == State::Instantiated { State::InitializationMode } else { state }).all_real_bits();
         let mut snapshot = null_mut();
         assert_eq!(f.get_state(&mut snapshot), fmi2OK);
         for v in reals() {
@@ -165,7 +168,10 @@ fn hard_stops_flag_is_a_fixed_boolean_parameter() {
     assert_eq!(f.get_boolean(&[hs]), (fmi2OK, vec![fmi2False]));
     assert_eq!(f.exit(), fmi2OK);
     let before = f.all_real_bits();
-    f.refused(f.set_boolean(&[hs], &[fmi2True]), &["fmi2SetBoolean", "'hardStops.enabled'", "cannot be set in state StepComplete"]);
+    f.refused(
+        f.set_boolean(&[hs], &[fmi2True]),
+        &["fmi2SetBoolean", "'hardStops.enabled'", "cannot be set in state StepComplete"],
+    );
     assert_eq!(f.get_boolean(&[hs]), (fmi2OK, vec![fmi2False]));
     assert_eq!(f.all_real_bits(), before);
     // A Real access to the Boolean is a type error naming it.
@@ -205,7 +211,10 @@ fn refused_multi_value_set_in_step_complete_restores_everything() {
 
     // The same variable twice before the refused value: undone in reverse order.
     assert_eq!(f.set_state(s), fmi2OK);
-    f.refused(f.set_real(&[torque(1), torque(1), torque(3)], &[5.0, 7.0, f64::NEG_INFINITY]), &["drive[3].torque", "-inf"]);
+    f.refused(
+        f.set_real(&[torque(1), torque(1), torque(3)], &[5.0, 7.0, f64::NEG_INFINITY]),
+        &["drive[3].torque", "-inf"],
+    );
     assert_eq!(f.all_real_bits(), before);
     assert!(f.model() == &model);
 
@@ -218,7 +227,8 @@ fn refused_multi_value_set_in_step_complete_restores_everything() {
 #[test]
 fn refused_multi_value_set_before_initialization_restores_everything() {
     let prepare = |f: &Fmu| {
-        let vrs = [vr_of("joint[3].angle"), vr_of("joint[2].speed"), vr_of("link[2].mass"), vr_of("payload.mass"), torque(4)];
+        let vrs =
+            [vr_of("joint[3].angle"), vr_of("joint[2].speed"), vr_of("link[2].mass"), vr_of("payload.mass"), torque(4)];
         assert_eq!(f.set_real(&vrs, &[0.1 + 1e-17, -0.3, 27.0, 6.0, 1.5]), fmi2OK, "{}", f.last());
     };
     for state in [State::Instantiated, State::InitializationMode] {
@@ -298,7 +308,8 @@ fn a_diverging_torque_is_discarded_and_the_saved_state_continues_bit_identically
     let t0 = f.time();
     let mut s = null_mut();
     assert_eq!(f.get_state(&mut s), fmi2OK);
-    let kinematics: Vec<u32> = (1..=6).flat_map(|i| [vr_of(&format!("joint[{i}].angle")), vr_of(&format!("joint[{i}].speed"))]).collect();
+    let kinematics: Vec<u32> =
+        (1..=6).flat_map(|i| [vr_of(&format!("joint[{i}].angle")), vr_of(&format!("joint[{i}].speed"))]).collect();
     let (_, before) = f.get_real(&kinematics);
 
     assert_eq!(f.set_real(&[torque(2)], &[1e12]), fmi2OK);
@@ -332,7 +343,13 @@ fn exit_initialization_refuses_invalid_parameter_sets_and_reset_recovers() {
         (&[("joint[2].lowerLimit", 3.0)], &["joint[2].lowerLimit = 3 must be below joint[2].upperLimit"]),
         (&[("joint[5].upperLimit", 0.0), ("joint[5].lowerLimit", 0.0)], &["joint[5].lowerLimit = 0 must be below"]),
         (
-            &[("drive[6].rotorInertia", 0.0), ("link[6].mass", 0.0), ("link[6].inertia.xx", 0.0), ("link[6].inertia.yy", 0.0), ("link[6].inertia.zz", 0.0)],
+            &[
+                ("drive[6].rotorInertia", 0.0),
+                ("link[6].mass", 0.0),
+                ("link[6].inertia.xx", 0.0),
+                ("link[6].inertia.yy", 0.0),
+                ("link[6].inertia.zz", 0.0),
+            ],
             &["inertia matrix is not positive definite"],
         ),
     ];
@@ -378,7 +395,14 @@ fn a_serialized_state_continues_bit_identically_in_a_fresh_instance() {
 #[test]
 fn a_state_serialized_before_initialization_restores_after_instantiate() {
     let prepare = |f: &Fmu| {
-        let vrs = [vr_of("joint[2].angle"), vr_of("joint[3].angle"), vr_of("joint[5].speed"), vr_of("payload.mass"), vr_of("solver.step"), torque(1)];
+        let vrs = [
+            vr_of("joint[2].angle"),
+            vr_of("joint[3].angle"),
+            vr_of("joint[5].speed"),
+            vr_of("payload.mass"),
+            vr_of("solver.step"),
+            torque(1),
+        ];
         assert_eq!(f.set_real(&vrs, &[0.3, -0.2, 0.5, 6.0, 5e-4, 2.0]), fmi2OK, "{}", f.last());
         assert_eq!(f.set_boolean(&[vr_of("hardStops.enabled")], &[fmi2False]), fmi2OK);
     };

@@ -92,7 +92,10 @@ fn serialized_states_of_another_version_or_truncated_are_refused_through_the_exp
         let b = Inst::<RobotFmu>::new("restored");
         let (st, msg) = exported_deserialize(&b, &bytes);
         assert_eq!(st, fmi2Error, "{what}");
-        assert!(msg.starts_with("fmi2DeSerializeFMUstate: ") && msg.contains(&needle), "{what}: {msg:?} lacks {needle:?}");
+        assert!(
+            msg.starts_with("fmi2DeSerializeFMUstate: ") && msg.contains(&needle),
+            "{what}: {msg:?} lacks {needle:?}"
+        );
         assert_eq!(b.state(), State::Error, "{what}");
         // Still usable: the good state restores (allowed in Error) and continues
         // exactly like the instance it came from.
@@ -106,7 +109,10 @@ fn serialized_states_of_another_version_or_truncated_are_refused_through_the_exp
         assert_eq!(got.len(), expected.len());
         for (g, e) in got.iter().zip(&expected) {
             assert_eq!(g.0, e.0);
-            assert_eq!(g.1.iter().map(|x| x.to_bits()).collect::<Vec<_>>(), e.1.iter().map(|x| x.to_bits()).collect::<Vec<_>>());
+            assert_eq!(
+                g.1.iter().map(|x| x.to_bits()).collect::<Vec<_>>(),
+                e.1.iter().map(|x| x.to_bits()).collect::<Vec<_>>()
+            );
         }
     }
 }
@@ -120,11 +126,18 @@ fn a_huge_communication_step_is_discarded_at_once_not_a_hang() {
         let started = std::time::Instant::now();
         assert_eq!(f.step(h), fmi2Discard, "h = {h}");
         assert!(started.elapsed().as_secs_f64() < 1.0, "h = {h}");
-        assert!(f.last().contains("more than 10000000") && f.last().contains("use a shorter communication step"), "{}", f.last());
+        assert!(
+            f.last().contains("more than 10000000") && f.last().contains("use a shorter communication step"),
+            "{}",
+            f.last()
+        );
         assert_eq!(f.state(), State::StepFailed);
         assert_eq!(f.time(), t0);
         let mut last = f64::NAN;
-        assert_eq!(unsafe { crate::fmi2GetRealStatus(f.c, fanuc_am100ib::fmi2::types::fmi2LastSuccessfulTime, &mut last) }, fmi2OK);
+        assert_eq!(
+            unsafe { crate::fmi2GetRealStatus(f.c, fanuc_am100ib::fmi2::types::fmi2LastSuccessfulTime, &mut last) },
+            fmi2OK
+        );
         assert_eq!(last, t0);
         assert_eq!(unsafe { crate::fmi2SetFMUstate(f.c, saved) }, fmi2OK);
         assert_eq!(f.step(0.01), fmi2OK, "{}", f.last());

@@ -19,10 +19,8 @@ pub fn files_below(root: &Path) -> io::Result<Vec<(String, PathBuf)>> {
                 stack.push(path);
             } else {
                 let rel = path.strip_prefix(root).expect("below root");
-                let name: Vec<String> = rel
-                    .components()
-                    .map(|c| c.as_os_str().to_string_lossy().into_owned())
-                    .collect();
+                let name: Vec<String> =
+                    rel.components().map(|c| c.as_os_str().to_string_lossy().into_owned()).collect();
                 out.push((name.join("/"), path));
             }
         }
@@ -38,13 +36,8 @@ pub fn zip_dir(unpacked: &Path, fmu: &Path) -> io::Result<()> {
         .compression_method(CompressionMethod::Deflated)
         .last_modified_time(DateTime::default());
     for (name, path) in files_below(unpacked)? {
-        let mode = if name.starts_with("binaries/") {
-            0o755
-        } else {
-            0o644
-        };
-        zip.start_file(name.as_str(), base.unix_permissions(mode))
-            .map_err(io::Error::other)?;
+        let mode = if name.starts_with("binaries/") { 0o755 } else { 0o644 };
+        zip.start_file(name.as_str(), base.unix_permissions(mode)).map_err(io::Error::other)?;
         zip.write_all(&fs::read(&path)?)?;
     }
     zip.finish().map_err(io::Error::other)?;

@@ -91,11 +91,7 @@ fn trim_display(x: f64) -> String {
 fn range_text(v: &Variable) -> String {
     match (v.min, v.max) {
         (None, None) => String::new(),
-        (lo, hi) => format!(
-            "{} .. {}",
-            lo.map(xml_double).unwrap_or_default(),
-            hi.map(xml_double).unwrap_or_default()
-        ),
+        (lo, hi) => format!("{} .. {}", lo.map(xml_double).unwrap_or_default(), hi.map(xml_double).unwrap_or_default()),
     }
 }
 
@@ -141,17 +137,10 @@ fn variable_table(title: &str, intro: &str, vars: &[&Variable]) -> Option<String
 /// The pasteable FMPy example, with the FMU's real input names.
 pub fn fmpy_example<M: FmuModel>(text: &DocText) -> String {
     let variables = sorted_variables::<M>();
-    let inputs: Vec<&str> = variables
-        .iter()
-        .filter(|v| v.causality == Causality::Input)
-        .map(|v| v.name.as_str())
-        .collect();
-    let outputs: Vec<&str> = variables
-        .iter()
-        .filter(|v| v.causality == Causality::Output)
-        .map(|v| v.name.as_str())
-        .take(3)
-        .collect();
+    let inputs: Vec<&str> =
+        variables.iter().filter(|v| v.causality == Causality::Input).map(|v| v.name.as_str()).collect();
+    let outputs: Vec<&str> =
+        variables.iter().filter(|v| v.causality == Causality::Output).map(|v| v.name.as_str()).take(3).collect();
     format!(
         r#"import numpy as np
 from fmpy import simulate_fmu
@@ -173,12 +162,8 @@ print(result[-1])  # SI units
 /// The whole `index.html`.
 pub fn index_html<M: FmuModel>(text: &DocText) -> String {
     let variables = sorted_variables::<M>();
-    let pick = |cs: &[Causality]| -> Vec<&Variable> {
-        variables
-            .iter()
-            .filter(|v| cs.contains(&v.causality))
-            .collect()
-    };
+    let pick =
+        |cs: &[Causality]| -> Vec<&Variable> { variables.iter().filter(|v| cs.contains(&v.causality)).collect() };
     let (start, stop, step) = M::default_experiment();
     let mut h = String::new();
     h.push_str(&format!(
@@ -204,16 +189,8 @@ pub fn index_html<M: FmuModel>(text: &DocText) -> String {
     ));
     h.push_str(text.conventions);
     let sections = [
-        (
-            "Inputs",
-            "Set by the master before every step.",
-            pick(&[Causality::Input]),
-        ),
-        (
-            "Outputs",
-            "Valid after initialization and after every step.",
-            pick(&[Causality::Output]),
-        ),
+        ("Inputs", "Set by the master before every step.", pick(&[Causality::Input])),
+        ("Outputs", "Valid after initialization and after every step.", pick(&[Causality::Output])),
         (
             "Parameters",
             "Set before initialization (tunable ones also between steps). Each description \
@@ -226,11 +203,7 @@ pub fn index_html<M: FmuModel>(text: &DocText) -> String {
             "Computed by the FMU from the parameters during initialization.",
             pick(&[Causality::CalculatedParameter]),
         ),
-        (
-            "Other variables",
-            "Local and independent variables.",
-            pick(&[Causality::Local, Causality::Independent]),
-        ),
+        ("Other variables", "Local and independent variables.", pick(&[Causality::Local, Causality::Independent])),
     ];
     for (title, intro, vars) in &sections {
         if let Some(t) = variable_table(title, intro, vars) {
@@ -238,7 +211,9 @@ pub fn index_html<M: FmuModel>(text: &DocText) -> String {
         }
     }
     h.push_str(&units_table(&variables));
-    h.push_str("<h2 id=\"fmpy\">Using the FMU from FMPy</h2>\n<p>With <code>pip install fmpy numpy</code>:</p>\n<pre><code>");
+    h.push_str(
+        "<h2 id=\"fmpy\">Using the FMU from FMPy</h2>\n<p>With <code>pip install fmpy numpy</code>:</p>\n<pre><code>",
+    );
     h.push_str(&esc(&fmpy_example::<M>(text)));
     h.push_str("</code></pre>\n</body>\n</html>\n");
     h
@@ -258,29 +233,13 @@ fn units_table(variables: &[Variable]) -> String {
     );
     for u in units {
         let b = u.base;
-        let base: Vec<String> = [
-            ("kg", b.kg),
-            ("m", b.m),
-            ("s", b.s),
-            ("A", b.a),
-            ("rad", b.rad),
-        ]
-        .iter()
-        .filter(|(_, e)| *e != 0)
-        .map(|(n, e)| {
-            if *e == 1 {
-                n.to_string()
-            } else {
-                format!("{n}^{e}")
-            }
-        })
-        .collect();
+        let base: Vec<String> = [("kg", b.kg), ("m", b.m), ("s", b.s), ("A", b.a), ("rad", b.rad)]
+            .iter()
+            .filter(|(_, e)| *e != 0)
+            .map(|(n, e)| if *e == 1 { n.to_string() } else { format!("{n}^{e}") })
+            .collect();
         let (dn, df, doff) = match u.display {
-            Some(d) => (
-                d.name.to_string(),
-                xml_double(d.factor),
-                xml_double(d.offset),
-            ),
+            Some(d) => (d.name.to_string(), xml_double(d.factor), xml_double(d.offset)),
             None => (String::new(), String::new(), String::new()),
         };
         h.push_str(&format!(

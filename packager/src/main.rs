@@ -109,10 +109,7 @@ pub fn package<M: FmuModel>(
 ) -> Result<Packaged, String> {
     let problems = model_description::problems::<M>();
     if !problems.is_empty() {
-        return Err(format!(
-            "the variable table breaks FMI 2.0 rules:\n  {}",
-            problems.join("\n  ")
-        ));
+        return Err(format!("the variable table breaks FMI 2.0 rules:\n  {}", problems.join("\n  ")));
     }
     let so = fs::read(lib).map_err(|e| format!("cannot read --lib {}: {e}", lib.display()))?;
     if !so.starts_with(b"\x7fELF") {
@@ -123,8 +120,7 @@ pub fn package<M: FmuModel>(
     let xml = model_description::render::<M>();
     let unpacked = out.join(id);
     if unpacked.exists() {
-        fs::remove_dir_all(&unpacked)
-            .map_err(|e| format!("cannot clear {}: {e}", unpacked.display()))?;
+        fs::remove_dir_all(&unpacked).map_err(|e| format!("cannot clear {}: {e}", unpacked.display()))?;
     }
     let html = docs::index_html::<M>(&target.docs);
     let mut files: Vec<(String, &[u8])> = vec![
@@ -139,8 +135,7 @@ pub fn package<M: FmuModel>(
         write_file(&unpacked.join(name), bytes)?;
     }
     let fmu = out.join(format!("{id}.fmu"));
-    archive::zip_dir(&unpacked, &fmu)
-        .map_err(|e| format!("cannot write {}: {e}", fmu.display()))?;
+    archive::zip_dir(&unpacked, &fmu).map_err(|e| format!("cannot write {}: {e}", fmu.display()))?;
 
     let (mut committed_updated, mut committed_stale) = (None, false);
     if let Some(repo) = repo {
@@ -156,11 +151,7 @@ pub fn package<M: FmuModel>(
             committed_stale = !same;
         }
     }
-    Ok(Packaged {
-        fmu,
-        committed_updated,
-        committed_stale,
-    })
+    Ok(Packaged { fmu, committed_updated, committed_stale })
 }
 
 fn write_file(path: &Path, bytes: &[u8]) -> Result<(), String> {
@@ -193,12 +184,24 @@ fn main() -> ExitCode {
     let (target, result) = match opts.model {
         ModelKind::Robot => {
             let t = robot_target();
-            let r = package::<fanuc_am100ib::fmu::RobotFmu>(&opts.lib, &opts.out, Some(&opts.repo), opts.update_committed, &t);
+            let r = package::<fanuc_am100ib::fmu::RobotFmu>(
+                &opts.lib,
+                &opts.out,
+                Some(&opts.repo),
+                opts.update_committed,
+                &t,
+            );
             (t, r)
         }
         ModelKind::Controller => {
             let t = controller_target();
-            let r = package::<fanuc_am100ib::controller_fmu::ControllerFmu>(&opts.lib, &opts.out, Some(&opts.repo), opts.update_committed, &t);
+            let r = package::<fanuc_am100ib::controller_fmu::ControllerFmu>(
+                &opts.lib,
+                &opts.out,
+                Some(&opts.repo),
+                opts.update_committed,
+                &t,
+            );
             (t, r)
         }
     };
@@ -206,9 +209,7 @@ fn main() -> ExitCode {
     match result {
         Ok(p) => {
             match p.committed_updated {
-                Some(true) => eprintln!(
-                    "packager: updated {committed}: the FMU's interface changed, commit it"
-                ),
+                Some(true) => eprintln!("packager: updated {committed}: the FMU's interface changed, commit it"),
                 _ if p.committed_stale => eprintln!(
                     "packager: warning: {committed} differs from this build's modelDescription.xml \
                      (not updated: --no-update-committed); run build/fmu and commit it"
@@ -248,38 +249,22 @@ mod tests {
         let t = Target { urdf: Some("<robot/>".into()), ..robot_target() };
         let p = package::<Dummy>(&lib, &out, Some(&repo), false, &t).unwrap();
         assert!(p.committed_stale, "no committed copy yet");
-        assert!(
-            !repo.join(COMMITTED_COPY).exists(),
-            "--no-update-committed writes nothing"
-        );
+        assert!(!repo.join(COMMITTED_COPY).exists(), "--no-update-committed writes nothing");
 
         let p = package::<Dummy>(&lib, &out, Some(&repo), true, &t).unwrap();
         assert_eq!(p.committed_updated, Some(true));
         let p = package::<Dummy>(&lib, &out, Some(&repo), true, &t).unwrap();
-        assert_eq!(
-            p.committed_updated,
-            Some(false),
-            "unchanged the second time"
-        );
-        assert_eq!(
-            fs::read_to_string(repo.join(COMMITTED_COPY)).unwrap(),
-            model_description::render::<Dummy>()
-        );
+        assert_eq!(p.committed_updated, Some(false), "unchanged the second time");
+        assert_eq!(fs::read_to_string(repo.join(COMMITTED_COPY)).unwrap(), model_description::render::<Dummy>());
 
         let mut zip = zip::ZipArchive::new(fs::File::open(&p.fmu).unwrap()).unwrap();
         let names: Vec<String> = zip.file_names().map(String::from).collect();
         assert_eq!(
             names,
-            [
-                "binaries/linux64/Dummy.so",
-                "documentation/index.html",
-                "modelDescription.xml",
-                "resources/Dummy.urdf"
-            ]
+            ["binaries/linux64/Dummy.so", "documentation/index.html", "modelDescription.xml", "resources/Dummy.urdf"]
         );
         let mut md = String::new();
-        std::io::Read::read_to_string(&mut zip.by_name("modelDescription.xml").unwrap(), &mut md)
-            .unwrap();
+        std::io::Read::read_to_string(&mut zip.by_name("modelDescription.xml").unwrap(), &mut md).unwrap();
         assert_eq!(md, model_description::render::<Dummy>());
         fs::remove_dir_all(&dir).unwrap();
     }
@@ -298,17 +283,15 @@ mod tests {
     fn arguments() {
         let args = |a: &[&str]| parse_args(a.iter().map(|s| s.to_string()));
         let o = args(&["--lib", "a.so", "--out", "o", "--no-update-committed"]).unwrap();
-        assert_eq!(
-            (o.lib, o.out, o.update_committed),
-            (PathBuf::from("a.so"), PathBuf::from("o"), false)
-        );
-        assert!(args(&["--out", "o"])
-            .unwrap_err()
-            .contains("--lib is required"));
+        assert_eq!((o.lib, o.out, o.update_committed), (PathBuf::from("a.so"), PathBuf::from("o"), false));
+        assert!(args(&["--out", "o"]).unwrap_err().contains("--lib is required"));
         assert!(args(&["--lib"]).unwrap_err().contains("needs a value"));
         assert!(args(&["--bogus"]).unwrap_err().contains("unknown argument"));
         assert_eq!(args(&["--lib", "a.so", "--out", "o"]).unwrap().model, ModelKind::Robot);
-        assert_eq!(args(&["--model", "controller", "--lib", "a.so", "--out", "o"]).unwrap().model, ModelKind::Controller);
+        assert_eq!(
+            args(&["--model", "controller", "--lib", "a.so", "--out", "o"]).unwrap().model,
+            ModelKind::Controller
+        );
         assert!(args(&["--model", "plc"]).unwrap_err().contains("unknown model plc"));
     }
 
@@ -327,7 +310,10 @@ mod tests {
         assert_eq!(p.fmu, dir.join("FanucAM100iBController.fmu"));
         let zip = zip::ZipArchive::new(fs::File::open(&p.fmu).unwrap()).unwrap();
         let names: Vec<&str> = zip.file_names().collect();
-        assert_eq!(names, ["binaries/linux64/FanucAM100iBController.so", "documentation/index.html", "modelDescription.xml"]);
+        assert_eq!(
+            names,
+            ["binaries/linux64/FanucAM100iBController.so", "documentation/index.html", "modelDescription.xml"]
+        );
         assert!(dir.join(CONTROLLER_COMMITTED_COPY).is_file());
         fs::remove_dir_all(&dir).unwrap();
     }
@@ -336,11 +322,7 @@ mod tests {
     fn documentation_lists_every_variable() {
         let html = docs::index_html::<Dummy>(&docs::ROBOT);
         for v in Dummy::variables() {
-            assert!(
-                html.contains(&format!("<code>{}</code>", docs::esc(&v.name))),
-                "{}",
-                v.name
-            );
+            assert!(html.contains(&format!("<code>{}</code>", docs::esc(&v.name))), "{}", v.name);
         }
         assert!(html.contains("theta3 = J2 + J3"));
         assert!(docs::fmpy_example::<Dummy>(&docs::ROBOT).contains("\"drive[1].torque\""));

@@ -70,7 +70,14 @@ impl Trajectory {
     /// `override_fraction * max_speed` (rad/s), `override_fraction` in (0, 1]
     /// (1 = 100 % = the limits), resting `dwell_before` s at the start and `dwell_after` s
     /// at the stop.
-    pub fn new(start: Vec6, stop: Vec6, max_speed: Vec6, override_fraction: f64, dwell_before: f64, dwell_after: f64) -> Result<Self, String> {
+    pub fn new(
+        start: Vec6,
+        stop: Vec6,
+        max_speed: Vec6,
+        override_fraction: f64,
+        dwell_before: f64,
+        dwell_after: f64,
+    ) -> Result<Self, String> {
         check_finite("the start angle", &start)?;
         check_finite("the stop angle", &stop)?;
         if !(override_fraction > 0.0 && override_fraction <= 1.0) {
@@ -86,7 +93,10 @@ impl Trajectory {
             }
             let v = max_speed[i];
             if !(v.is_finite() && v > 0.0) {
-                return Err(format!("the maximum speed of joint {} is {v} rad/s: a joint that moves needs a finite speed > 0", i + 1));
+                return Err(format!(
+                    "the maximum speed of joint {} is {v} rad/s: a joint that moves needs a finite speed > 0",
+                    i + 1
+                ));
             }
             motion = motion.max(QUINTIC_PEAK_SPEED * distance / (override_fraction * v));
         }
@@ -94,7 +104,13 @@ impl Trajectory {
     }
 
     /// The paper's experiment `no` (1..=11) from its start pose to its stop pose.
-    pub fn experiment(no: usize, max_speed: Vec6, override_fraction: f64, dwell_before: f64, dwell_after: f64) -> Result<Self, String> {
+    pub fn experiment(
+        no: usize,
+        max_speed: Vec6,
+        override_fraction: f64,
+        dwell_before: f64,
+        dwell_after: f64,
+    ) -> Result<Self, String> {
         let (start, stop) = experiment(no)?;
         Trajectory::new(start, stop, max_speed, override_fraction, dwell_before, dwell_after)
     }
@@ -323,7 +339,9 @@ mod tests {
         for no in 1..=EXPERIMENT_COUNT {
             Trajectory::experiment(no, max_speeds(&params), 1.0, 0.0, 0.0).unwrap().check_limits(&params).unwrap();
         }
-        let beyond = Trajectory::new(Vec6::zeros(), deg([0.0, 0.0, 0.0, 0.0, 150.0, 0.0]), max_speeds(&params), 1.0, 0.0, 0.0).unwrap();
+        let beyond =
+            Trajectory::new(Vec6::zeros(), deg([0.0, 0.0, 0.0, 0.0, 150.0, 0.0]), max_speeds(&params), 1.0, 0.0, 0.0)
+                .unwrap();
         assert!(beyond.check_limits(&params).unwrap_err().contains("stop angle of joint 5 is 150.0000 deg"));
         assert!(parse_experiments("no,a\n1,2\n").unwrap_err().contains("has 2 fields"));
     }

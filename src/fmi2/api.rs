@@ -203,19 +203,24 @@ pub unsafe fn set_debug_logging<M: FmuModel>(
     categories: *const fmi2String,
 ) -> fmi2Status {
     let call = Call::SetDebugLogging;
-    enter::<M>(c, call, || format!("loggingOn={logging_on}, nCategories={n_categories}"), |inst| unsafe {
-        let Some(cats) = slice(categories, n_categories) else {
-            return inst.fail(call, format_args!("categories is NULL (nCategories = {n_categories})"));
-        };
-        if let Some(i) = cats.iter().position(|p| p.is_null()) {
-            return inst.fail(call, format_args!("categories[{i}] is NULL"));
-        }
-        let names: Vec<&CStr> = cats.iter().map(|&p| CStr::from_ptr(p)).collect();
-        match inst.logger.set_debug_logging(logging_on != 0, &names) {
-            Ok(()) => fmi2OK,
-            Err(e) => inst.fail(call, e),
-        }
-    })
+    enter::<M>(
+        c,
+        call,
+        || format!("loggingOn={logging_on}, nCategories={n_categories}"),
+        |inst| unsafe {
+            let Some(cats) = slice(categories, n_categories) else {
+                return inst.fail(call, format_args!("categories is NULL (nCategories = {n_categories})"));
+            };
+            if let Some(i) = cats.iter().position(|p| p.is_null()) {
+                return inst.fail(call, format_args!("categories[{i}] is NULL"));
+            }
+            let names: Vec<&CStr> = cats.iter().map(|&p| CStr::from_ptr(p)).collect();
+            match inst.logger.set_debug_logging(logging_on != 0, &names) {
+                Ok(()) => fmi2OK,
+                Err(e) => inst.fail(call, e),
+            }
+        },
+    )
 }
 
 pub unsafe fn setup_experiment<M: FmuModel>(
@@ -260,13 +265,18 @@ unsafe fn get_scalars<M: FmuModel, S: Scalar>(
     nvr: usize,
     value: *mut S::C,
 ) -> fmi2Status {
-    enter::<M>(c, call, || format!("vr={}, nvr={nvr}", vr_list(vr, nvr)), |inst| unsafe {
-        let Some(vrs) = slice(vr, nvr) else { return inst.fail(call, format_args!("vr is NULL (nvr = {nvr})")) };
-        let Some(out) = slice_mut(value, nvr) else {
-            return inst.fail(call, format_args!("value is NULL (nvr = {nvr})"));
-        };
-        inst.get_values::<S>(call, vrs, out)
-    })
+    enter::<M>(
+        c,
+        call,
+        || format!("vr={}, nvr={nvr}", vr_list(vr, nvr)),
+        |inst| unsafe {
+            let Some(vrs) = slice(vr, nvr) else { return inst.fail(call, format_args!("vr is NULL (nvr = {nvr})")) };
+            let Some(out) = slice_mut(value, nvr) else {
+                return inst.fail(call, format_args!("value is NULL (nvr = {nvr})"));
+            };
+            inst.get_values::<S>(call, vrs, out)
+        },
+    )
 }
 
 unsafe fn set_scalars<M: FmuModel, S: Scalar>(
@@ -276,13 +286,18 @@ unsafe fn set_scalars<M: FmuModel, S: Scalar>(
     nvr: usize,
     value: *const S::C,
 ) -> fmi2Status {
-    enter::<M>(c, call, || format!("vr={}, nvr={nvr}", vr_list(vr, nvr)), |inst| unsafe {
-        let Some(vrs) = slice(vr, nvr) else { return inst.fail(call, format_args!("vr is NULL (nvr = {nvr})")) };
-        let Some(values) = slice(value, nvr) else {
-            return inst.fail(call, format_args!("value is NULL (nvr = {nvr})"));
-        };
-        inst.set_values::<S>(call, vrs, values)
-    })
+    enter::<M>(
+        c,
+        call,
+        || format!("vr={}, nvr={nvr}", vr_list(vr, nvr)),
+        |inst| unsafe {
+            let Some(vrs) = slice(vr, nvr) else { return inst.fail(call, format_args!("vr is NULL (nvr = {nvr})")) };
+            let Some(values) = slice(value, nvr) else {
+                return inst.fail(call, format_args!("value is NULL (nvr = {nvr})"));
+            };
+            inst.set_values::<S>(call, vrs, values)
+        },
+    )
 }
 
 pub unsafe fn get_real<M: FmuModel>(
@@ -347,14 +362,21 @@ unsafe fn no_strings<M: FmuModel>(
     nvr: usize,
     value_is_null: bool,
 ) -> fmi2Status {
-    enter::<M>(c, call, || format!("vr={}, nvr={nvr}", vr_list(vr, nvr)), |inst| unsafe {
-        let Some(vrs) = slice(vr, nvr) else { return inst.fail(call, format_args!("vr is NULL (nvr = {nvr})")) };
-        match vrs.first() {
-            None => fmi2OK,
-            Some(_) if value_is_null => inst.fail(call, format_args!("value is NULL (nvr = {nvr})")),
-            Some(first) => inst.fail(call, format_args!("unknown value reference {first} (this FMU has no String variables)")),
-        }
-    })
+    enter::<M>(
+        c,
+        call,
+        || format!("vr={}, nvr={nvr}", vr_list(vr, nvr)),
+        |inst| unsafe {
+            let Some(vrs) = slice(vr, nvr) else { return inst.fail(call, format_args!("vr is NULL (nvr = {nvr})")) };
+            match vrs.first() {
+                None => fmi2OK,
+                Some(_) if value_is_null => inst.fail(call, format_args!("value is NULL (nvr = {nvr})")),
+                Some(first) => {
+                    inst.fail(call, format_args!("unknown value reference {first} (this FMU has no String variables)"))
+                }
+            }
+        },
+    )
 }
 
 pub unsafe fn get_string<M: FmuModel>(
@@ -380,59 +402,74 @@ pub unsafe fn set_string<M: FmuModel>(
 
 pub unsafe fn get_fmu_state<M: FmuModel>(c: fmi2Component, fmu_state: *mut fmi2FMUstate) -> fmi2Status {
     let call = Call::GetFMUstate;
-    enter::<M>(c, call, || format!("FMUstate={fmu_state:?}"), |inst| unsafe {
-        if fmu_state.is_null() {
-            return inst.fail(call, "FMUstate is NULL");
-        }
-        if (*fmu_state).is_null() {
-            let snapshot = Snapshot::new(inst.state_tag, inst.model.clone(), inst.layer);
-            *fmu_state = Box::into_raw(Box::new(snapshot)) as fmi2FMUstate;
-            return fmi2OK;
-        }
-        match Snapshot::<M>::from_ptr(*fmu_state, inst.state_tag) {
-            Ok(snapshot) => {
-                snapshot.model.clone_from(&inst.model);
-                snapshot.layer = inst.layer;
-                fmi2OK
+    enter::<M>(
+        c,
+        call,
+        || format!("FMUstate={fmu_state:?}"),
+        |inst| unsafe {
+            if fmu_state.is_null() {
+                return inst.fail(call, "FMUstate is NULL");
             }
-            Err(e) => inst.fail(call, format_args!("*FMUstate: {e}")),
-        }
-    })
+            if (*fmu_state).is_null() {
+                let snapshot = Snapshot::new(inst.state_tag, inst.model.clone(), inst.layer);
+                *fmu_state = Box::into_raw(Box::new(snapshot)) as fmi2FMUstate;
+                return fmi2OK;
+            }
+            match Snapshot::<M>::from_ptr(*fmu_state, inst.state_tag) {
+                Ok(snapshot) => {
+                    snapshot.model.clone_from(&inst.model);
+                    snapshot.layer = inst.layer;
+                    fmi2OK
+                }
+                Err(e) => inst.fail(call, format_args!("*FMUstate: {e}")),
+            }
+        },
+    )
 }
 
 pub unsafe fn set_fmu_state<M: FmuModel>(c: fmi2Component, fmu_state: fmi2FMUstate) -> fmi2Status {
     let call = Call::SetFMUstate;
-    enter::<M>(c, call, || format!("FMUstate={fmu_state:?}"), |inst| unsafe {
-        match Snapshot::<M>::from_ptr(fmu_state, inst.state_tag) {
-            Ok(snapshot) => {
-                inst.model.clone_from(&snapshot.model);
-                inst.layer = snapshot.layer;
-                fmi2OK
+    enter::<M>(
+        c,
+        call,
+        || format!("FMUstate={fmu_state:?}"),
+        |inst| unsafe {
+            match Snapshot::<M>::from_ptr(fmu_state, inst.state_tag) {
+                Ok(snapshot) => {
+                    inst.model.clone_from(&snapshot.model);
+                    inst.layer = snapshot.layer;
+                    fmi2OK
+                }
+                Err(e) => inst.fail(call, e),
             }
-            Err(e) => inst.fail(call, e),
-        }
-    })
+        },
+    )
 }
 
 pub unsafe fn free_fmu_state<M: FmuModel>(c: fmi2Component, fmu_state: *mut fmi2FMUstate) -> fmi2Status {
     let call = Call::FreeFMUstate;
-    enter::<M>(c, call, || format!("FMUstate={fmu_state:?}"), |inst| unsafe {
-        if fmu_state.is_null() {
-            return inst.fail(call, "FMUstate is NULL");
-        }
-        if (*fmu_state).is_null() {
-            return fmi2OK;
-        }
-        match Snapshot::<M>::from_ptr(*fmu_state, inst.state_tag) {
-            Ok(snapshot) => {
-                snapshot.invalidate();
-                drop(Box::from_raw(snapshot as *mut Snapshot<M>));
-                *fmu_state = null_mut();
-                fmi2OK
+    enter::<M>(
+        c,
+        call,
+        || format!("FMUstate={fmu_state:?}"),
+        |inst| unsafe {
+            if fmu_state.is_null() {
+                return inst.fail(call, "FMUstate is NULL");
             }
-            Err(e) => inst.fail(call, format_args!("*FMUstate: {e}")),
-        }
-    })
+            if (*fmu_state).is_null() {
+                return fmi2OK;
+            }
+            match Snapshot::<M>::from_ptr(*fmu_state, inst.state_tag) {
+                Ok(snapshot) => {
+                    snapshot.invalidate();
+                    drop(Box::from_raw(snapshot as *mut Snapshot<M>));
+                    *fmu_state = null_mut();
+                    fmi2OK
+                }
+                Err(e) => inst.fail(call, format_args!("*FMUstate: {e}")),
+            }
+        },
+    )
 }
 
 pub unsafe fn serialized_fmu_state_size<M: FmuModel>(
@@ -441,18 +478,23 @@ pub unsafe fn serialized_fmu_state_size<M: FmuModel>(
     size: *mut usize,
 ) -> fmi2Status {
     let call = Call::SerializedFMUstateSize;
-    enter::<M>(c, call, || format!("FMUstate={fmu_state:?}"), |inst| unsafe {
-        if size.is_null() {
-            return inst.fail(call, "size is NULL");
-        }
-        match Snapshot::<M>::from_ptr(fmu_state, inst.state_tag) {
-            Ok(snapshot) => {
-                *size = snapshot.serialize(&inst.guid).len();
-                fmi2OK
+    enter::<M>(
+        c,
+        call,
+        || format!("FMUstate={fmu_state:?}"),
+        |inst| unsafe {
+            if size.is_null() {
+                return inst.fail(call, "size is NULL");
             }
-            Err(e) => inst.fail(call, e),
-        }
-    })
+            match Snapshot::<M>::from_ptr(fmu_state, inst.state_tag) {
+                Ok(snapshot) => {
+                    *size = snapshot.serialize(&inst.guid).len();
+                    fmi2OK
+                }
+                Err(e) => inst.fail(call, e),
+            }
+        },
+    )
 }
 
 pub unsafe fn serialize_fmu_state<M: FmuModel>(
@@ -462,24 +504,29 @@ pub unsafe fn serialize_fmu_state<M: FmuModel>(
     size: usize,
 ) -> fmi2Status {
     let call = Call::SerializeFMUstate;
-    enter::<M>(c, call, || format!("FMUstate={fmu_state:?}, size={size}"), |inst| unsafe {
-        let snapshot = match Snapshot::<M>::from_ptr(fmu_state, inst.state_tag) {
-            Ok(s) => s,
-            Err(e) => return inst.fail(call, e),
-        };
-        let bytes = snapshot.serialize(&inst.guid);
-        if size != bytes.len() {
-            return inst.fail(
-                call,
-                format_args!("size {size} is not the size fmi2SerializedFMUstateSize returns ({})", bytes.len()),
-            );
-        }
-        let Some(out) = slice_mut(serialized_state as *mut u8, size) else {
-            return inst.fail(call, "serializedState is NULL");
-        };
-        out.copy_from_slice(&bytes);
-        fmi2OK
-    })
+    enter::<M>(
+        c,
+        call,
+        || format!("FMUstate={fmu_state:?}, size={size}"),
+        |inst| unsafe {
+            let snapshot = match Snapshot::<M>::from_ptr(fmu_state, inst.state_tag) {
+                Ok(s) => s,
+                Err(e) => return inst.fail(call, e),
+            };
+            let bytes = snapshot.serialize(&inst.guid);
+            if size != bytes.len() {
+                return inst.fail(
+                    call,
+                    format_args!("size {size} is not the size fmi2SerializedFMUstateSize returns ({})", bytes.len()),
+                );
+            }
+            let Some(out) = slice_mut(serialized_state as *mut u8, size) else {
+                return inst.fail(call, "serializedState is NULL");
+            };
+            out.copy_from_slice(&bytes);
+            fmi2OK
+        },
+    )
 }
 
 pub unsafe fn de_serialize_fmu_state<M: FmuModel>(
@@ -489,29 +536,34 @@ pub unsafe fn de_serialize_fmu_state<M: FmuModel>(
     fmu_state: *mut fmi2FMUstate,
 ) -> fmi2Status {
     let call = Call::DeSerializeFMUstate;
-    enter::<M>(c, call, || format!("size={size}, FMUstate={fmu_state:?}"), |inst| unsafe {
-        if fmu_state.is_null() {
-            return inst.fail(call, "FMUstate is NULL");
-        }
-        let Some(bytes) = slice(serialized_state as *const u8, size) else {
-            return inst.fail(call, "serializedState is NULL");
-        };
-        let snapshot = match Snapshot::<M>::deserialize(bytes, inst.state_tag, &inst.guid) {
-            Ok(s) => s,
-            Err(e) => return inst.fail(call, e),
-        };
-        if (*fmu_state).is_null() {
-            *fmu_state = Box::into_raw(Box::new(snapshot)) as fmi2FMUstate;
-            return fmi2OK;
-        }
-        match Snapshot::<M>::from_ptr(*fmu_state, inst.state_tag) {
-            Ok(existing) => {
-                *existing = snapshot;
-                fmi2OK
+    enter::<M>(
+        c,
+        call,
+        || format!("size={size}, FMUstate={fmu_state:?}"),
+        |inst| unsafe {
+            if fmu_state.is_null() {
+                return inst.fail(call, "FMUstate is NULL");
             }
-            Err(e) => inst.fail(call, format_args!("*FMUstate: {e}")),
-        }
-    })
+            let Some(bytes) = slice(serialized_state as *const u8, size) else {
+                return inst.fail(call, "serializedState is NULL");
+            };
+            let snapshot = match Snapshot::<M>::deserialize(bytes, inst.state_tag, &inst.guid) {
+                Ok(s) => s,
+                Err(e) => return inst.fail(call, e),
+            };
+            if (*fmu_state).is_null() {
+                *fmu_state = Box::into_raw(Box::new(snapshot)) as fmi2FMUstate;
+                return fmi2OK;
+            }
+            match Snapshot::<M>::from_ptr(*fmu_state, inst.state_tag) {
+                Ok(existing) => {
+                    *existing = snapshot;
+                    fmi2OK
+                }
+                Err(e) => inst.fail(call, format_args!("*FMUstate: {e}")),
+            }
+        },
+    )
 }
 
 // ---------------------------------------------------------------------------
@@ -581,18 +633,23 @@ unsafe fn status<M: FmuModel, T>(
     value: *mut T,
     answer: impl FnOnce(&Instance<M>) -> Option<T>,
 ) -> fmi2Status {
-    enter::<M>(c, call, || format!("s={kind}"), |inst| unsafe {
-        if value.is_null() {
-            return inst.fail(call, "value is NULL");
-        }
-        match answer(inst) {
-            Some(v) => {
-                *value = v;
-                fmi2OK
+    enter::<M>(
+        c,
+        call,
+        || format!("s={kind}"),
+        |inst| unsafe {
+            if value.is_null() {
+                return inst.fail(call, "value is NULL");
             }
-            None => inst.status_unavailable(call, kind),
-        }
-    })
+            match answer(inst) {
+                Some(v) => {
+                    *value = v;
+                    fmi2OK
+                }
+                None => inst.status_unavailable(call, kind),
+            }
+        },
+    )
 }
 
 pub unsafe fn get_status<M: FmuModel>(c: fmi2Component, s: fmi2StatusKind, value: *mut fmi2Status) -> fmi2Status {
@@ -622,7 +679,11 @@ pub unsafe fn get_boolean_status<M: FmuModel>(
     status::<M, _>(c, Call::GetBooleanStatus, s, value, |_| (s == fmi2Terminated).then_some(fmi2False))
 }
 
-pub unsafe fn get_string_status<M: FmuModel>(c: fmi2Component, s: fmi2StatusKind, value: *mut fmi2String) -> fmi2Status {
+pub unsafe fn get_string_status<M: FmuModel>(
+    c: fmi2Component,
+    s: fmi2StatusKind,
+    value: *mut fmi2String,
+) -> fmi2Status {
     status::<M, _>(c, Call::GetStringStatus, s, value, |_| None)
 }
 

@@ -72,16 +72,7 @@ impl<M: FmuModel> Instance<M> {
         let state_tag = snapshot_tag(&guid);
         // Room for a set of every variable, so that the step loop's sets never allocate.
         let undo = Vec::with_capacity(variables.len());
-        Instance {
-            model,
-            layer: LayerState::fresh(),
-            logger,
-            variables,
-            resource_dir,
-            guid,
-            state_tag,
-            undo,
-        }
+        Instance { model, layer: LayerState::fresh(), logger, variables, resource_dir, guid, state_tag, undo }
     }
 
     pub fn state(&self) -> State {
@@ -135,10 +126,7 @@ impl<M: FmuModel> Instance<M> {
     }
 
     fn lookup(&self, vr: u32) -> Option<&Variable> {
-        self.variables
-            .binary_search_by_key(&vr, |v| v.value_reference)
-            .ok()
-            .map(|i| &self.variables[i])
+        self.variables.binary_search_by_key(&vr, |v| v.value_reference).ok().map(|i| &self.variables[i])
     }
 
     /// Check that `vr` exists and has type `ty`; on error the message.
@@ -200,8 +188,8 @@ impl<M: FmuModel> Instance<M> {
             undo.clear();
             let mut failure = None;
             for (&vr, &value) in vrs.iter().zip(values) {
-                let result = S::get(&self.model, vr)
-                    .and_then(|old| S::set(&mut self.model, vr, S::from_c(value)).map(|()| old));
+                let result =
+                    S::get(&self.model, vr).and_then(|old| S::set(&mut self.model, vr, S::from_c(value)).map(|()| old));
                 match result {
                     Ok(old) => undo.push(S::to_bits(old)),
                     Err(e) => {
@@ -299,10 +287,8 @@ impl<M: FmuModel> Instance<M> {
         }
         let now = self.model.time();
         if !time.is_finite() || (time - now).abs() > time_tolerance(now) {
-            return self.fail(
-                call,
-                format_args!("currentCommunicationPoint {time} is not the FMU's current time {now}"),
-            );
+            return self
+                .fail(call, format_args!("currentCommunicationPoint {time} is not the FMU's current time {now}"));
         }
         let end = time + step;
         if let Some(stop) = self.layer.stop_time {

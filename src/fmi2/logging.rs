@@ -27,14 +27,8 @@ pub const LOG_CATEGORIES: &[(&str, &str)] = &[
     ("logAll", "All of the above"),
 ];
 
-const CATEGORY_NAMES: [&CStr; 6] = [
-    c"logStatusWarning",
-    c"logStatusDiscard",
-    c"logStatusError",
-    c"logStatusFatal",
-    c"logCalls",
-    c"logAll",
-];
+const CATEGORY_NAMES: [&CStr; 6] =
+    [c"logStatusWarning", c"logStatusDiscard", c"logStatusError", c"logStatusFatal", c"logCalls", c"logAll"];
 
 /// A log category; the discriminant is the index into [`LOG_CATEGORIES`].
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
@@ -134,11 +128,8 @@ impl Logger {
             return;
         }
         let Some(callback) = self.callback else { return };
-        let message: Cow<'_, str> = if message.contains('\0') {
-            Cow::Owned(message.replace('\0', "\\0"))
-        } else {
-            Cow::Borrowed(message)
-        };
+        let message: Cow<'_, str> =
+            if message.contains('\0') { Cow::Owned(message.replace('\0', "\\0")) } else { Cow::Borrowed(message) };
         // Cannot fail: NULs were replaced above.
         let Ok(message) = CString::new(message.as_bytes()) else { return };
         // SAFETY: every pointer is a valid NUL-terminated string for the call's

@@ -154,16 +154,19 @@ impl Call {
             Reset => ALIVE,
             GetReal | GetInteger | GetBoolean | GetString => READABLE,
             SetReal | SetInteger | SetBoolean | SetString => INSTANTIATED | INIT | STEP_COMPLETE,
-            GetFMUstate | SetFMUstate | FreeFMUstate | SerializedFMUstateSize
-            | SerializeFMUstate | DeSerializeFMUstate => ALIVE,
+            GetFMUstate
+            | SetFMUstate
+            | FreeFMUstate
+            | SerializedFMUstateSize
+            | SerializeFMUstate
+            | DeSerializeFMUstate => ALIVE,
             GetDirectionalDerivative => READABLE,
             SetRealInputDerivatives => INSTANTIATED | INIT | STEP_COMPLETE,
             GetRealOutputDerivatives => STEP_COMPLETE | STEP_FAILED | TERMINATED | ERROR,
             DoStep => STEP_COMPLETE,
             // Only in StepInProgress, which a synchronous FMU never reaches.
             CancelStep => 0,
-            GetStatus | GetRealStatus | GetIntegerStatus | GetBooleanStatus
-            | GetStringStatus => STATUS,
+            GetStatus | GetRealStatus | GetIntegerStatus | GetBooleanStatus | GetStringStatus => STATUS,
         }
     }
 

@@ -46,7 +46,11 @@ pub(crate) mod tests {
         // Map the doubles to integers in the same order, so that neighbours differ by one.
         let key = |v: f64| {
             let bits = v.to_bits() as i64;
-            if bits < 0 { i64::MIN - bits } else { bits }
+            if bits < 0 {
+                i64::MIN - bits
+            } else {
+                bits
+            }
         };
         key(a).abs_diff(key(b))
     }

@@ -117,7 +117,8 @@ mod tests {
     #[test]
     fn within_one_ulp_of_libm_over_the_joint_ranges_and_beyond() {
         // Dense over +-4 pi (every joint range), then sparser out to the reduction limit.
-        let dense = (0..600_000).map(|i| -4.0 * std::f64::consts::PI + i as f64 * 8.0 * std::f64::consts::PI / 600_000.0);
+        let dense =
+            (0..600_000).map(|i| -4.0 * std::f64::consts::PI + i as f64 * 8.0 * std::f64::consts::PI / 600_000.0);
         let (s, c, n) = worst_error_against_libm(dense);
         assert!(s <= 1 && c <= 1, "sin {s} ulp, cos {c} ulp over {n} angles");
         let wide = (0..120_000).map(|i| (i as f64 - 60_000.0) * 1.6666);
@@ -127,7 +128,14 @@ mod tests {
 
     #[test]
     fn exact_at_zero_and_right_at_the_quadrant_boundaries() {
-        let (s, c) = sin_cos(&[0.0, -0.0, std::f64::consts::FRAC_PI_2, std::f64::consts::PI, -std::f64::consts::FRAC_PI_2, 1.5 * std::f64::consts::PI]);
+        let (s, c) = sin_cos(&[
+            0.0,
+            -0.0,
+            std::f64::consts::FRAC_PI_2,
+            std::f64::consts::PI,
+            -std::f64::consts::FRAC_PI_2,
+            1.5 * std::f64::consts::PI,
+        ]);
         assert_eq!((s[0], c[0]), (0.0, 1.0));
         assert_eq!(s[1].to_bits(), (-0.0f64).to_bits());
         assert_eq!(s[2], 1.0);

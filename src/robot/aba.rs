@@ -82,7 +82,8 @@ fn sym_diagonal(s: &Inertia, k: usize) -> f64 {
 /// `R H R^T` of a general 3x3 matrix, by two-component turns of its columns and rows.
 #[inline(always)]
 fn conjugate(r: &AxisRotation, h: &Mat3) -> Mat3 {
-    let rh = Mat3::from_columns(&[r.apply(&h.column(0).into()), r.apply(&h.column(1).into()), r.apply(&h.column(2).into())]);
+    let rh =
+        Mat3::from_columns(&[r.apply(&h.column(0).into()), r.apply(&h.column(1).into()), r.apply(&h.column(2).into())]);
     // (R H) R^T = (R (R H)^T)^T: turn the rows of R H.
     Mat3::from_rows(&[
         r.apply(&rh.row(0).transpose()).transpose(),

@@ -11,12 +11,12 @@
 //! Compiled for the known zeros of the joint origins ([`super::structure`]): with the
 //! AM100iB's, the shifts and the carried-down moments skip their products with zeros.
 
-use super::joints::JOINT_AXES;
 use super::dynamics::{DynamicModel, JointRotations};
+use super::joints::JOINT_AXES;
 use super::joints::{Axis, AxisRotation};
-use super::unroll::unroll;
 use super::params::Inertia;
 use super::structure::{difference, product, sum, Am100ib, Dense, Sparse3, Structure, StructureKind};
+use super::unroll::unroll;
 use super::{Mat6, Vec3, N_JOINTS};
 
 /// The algorithm's operations on a symmetric tensor (the six numbers of [`Inertia`]).

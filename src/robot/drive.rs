@@ -23,7 +23,10 @@ pub struct MotorInputs {
 }
 
 impl MotorInputs {
-    pub const ZERO: MotorInputs = MotorInputs { drive_torque: Vec6::new(0.0, 0.0, 0.0, 0.0, 0.0, 0.0), friction_torque: Vec6::new(0.0, 0.0, 0.0, 0.0, 0.0, 0.0) };
+    pub const ZERO: MotorInputs = MotorInputs {
+        drive_torque: Vec6::new(0.0, 0.0, 0.0, 0.0, 0.0, 0.0),
+        friction_torque: Vec6::new(0.0, 0.0, 0.0, 0.0, 0.0, 0.0),
+    };
 }
 
 /// The internal friction torque on a motor shaft (N.m), opposing `motor_speed` (rad/s):

@@ -27,8 +27,8 @@
 
 use super::crba::joint_inertia;
 use super::dynamics::DynamicModel;
-use super::rnea::rnea;
 use super::ldlt::ldlt_solve;
+use super::rnea::rnea;
 use super::Vec6;
 
 crate::cpu::multiversion! {
@@ -79,16 +79,24 @@ mod tests {
         off_plane.payload.com = crate::robot::Vec3::new(0.02, -0.03, 0.08);
         let mut seed = 7u64;
         let mut random = |scale: f64| pseudo_random_vec6(&mut seed, scale);
-        for (params, structure) in [(RobotParams::default(), StructureKind::Am100ib), (off_plane, StructureKind::Dense)] {
+        for (params, structure) in [(RobotParams::default(), StructureKind::Am100ib), (off_plane, StructureKind::Dense)]
+        {
             let model = DynamicModel::new(&params);
             assert_eq!(model.structure(), structure);
             for _ in 0..1000 {
                 let (theta, theta_dot, tau) = (random(4.0), random(3.0), random(500.0));
                 let accel = forward_dynamics(&model, &theta, &theta_dot, &tau).unwrap();
-                assert_eq!(accel.map(f64::to_bits), forward_dynamics_crba(&model, &theta, &theta_dot, &tau).unwrap().map(f64::to_bits));
+                assert_eq!(
+                    accel.map(f64::to_bits),
+                    forward_dynamics_crba(&model, &theta, &theta_dot, &tau).unwrap().map(f64::to_bits)
+                );
                 let rot = model.rotations(&theta);
-                let baseline = rnea(&model, &rot, &theta_dot, &accel, &model.gravity) + model.armature.component_mul(&accel);
-                assert_eq!(inverse_dynamics(&model, &theta, &theta_dot, &accel).map(f64::to_bits), baseline.map(f64::to_bits));
+                let baseline =
+                    rnea(&model, &rot, &theta_dot, &accel, &model.gravity) + model.armature.component_mul(&accel);
+                assert_eq!(
+                    inverse_dynamics(&model, &theta, &theta_dot, &accel).map(f64::to_bits),
+                    baseline.map(f64::to_bits)
+                );
             }
         }
     }

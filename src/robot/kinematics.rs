@@ -35,10 +35,8 @@ pub struct Pose {
 }
 
 impl Pose {
-    pub const IDENTITY: Pose = Pose {
-        rotation: Mat3::new(1.0, 0.0, 0.0, 0.0, 1.0, 0.0, 0.0, 0.0, 1.0),
-        position: Vec3::new(0.0, 0.0, 0.0),
-    };
+    pub const IDENTITY: Pose =
+        Pose { rotation: Mat3::new(1.0, 0.0, 0.0, 0.0, 1.0, 0.0, 0.0, 0.0, 1.0), position: Vec3::new(0.0, 0.0, 0.0) };
 
     /// `self * child`: the pose of a frame given relative to this one.
     pub fn compose(&self, rotation: &Mat3, offset: &Vec3) -> Pose {

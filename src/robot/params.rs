@@ -28,14 +28,7 @@ impl Inertia {
     /// estimate the default tensors from the links' rough envelopes.
     pub fn solid_box(m: f64, l: [f64; 3]) -> Self {
         let [x, y, z] = l.map(|v| v * v);
-        Inertia {
-            xx: m * (y + z) / 12.0,
-            yy: m * (x + z) / 12.0,
-            zz: m * (x + y) / 12.0,
-            xy: 0.0,
-            xz: 0.0,
-            yz: 0.0,
-        }
+        Inertia { xx: m * (y + z) / 12.0, yy: m * (x + z) / 12.0, zz: m * (x + y) / 12.0, xy: 0.0, xz: 0.0, yz: 0.0 }
     }
 
     pub const ZERO: Inertia = Inertia { xx: 0.0, yy: 0.0, zz: 0.0, xy: 0.0, xz: 0.0, yz: 0.0 };
@@ -165,14 +158,8 @@ const LINK_ENVELOPES: [[f64; 3]; N_JOINTS] = [
     [0.02, 0.08, 0.08], // flange disc
 ];
 const LINK_MASSES: [f64; N_JOINTS] = [35.0, 25.0, 20.0, 10.0, 3.0, 0.5];
-const LINK_COMS: [[f64; 3]; N_JOINTS] = [
-    [0.05, 0.0, -0.15],
-    [0.0, 0.0, 0.30],
-    [-0.05, 0.0, 0.08],
-    [0.35, 0.0, 0.0],
-    [0.03, 0.0, 0.0],
-    [-0.01, 0.0, 0.0],
-];
+const LINK_COMS: [[f64; 3]; N_JOINTS] =
+    [[0.05, 0.0, -0.15], [0.0, 0.0, 0.30], [-0.05, 0.0, 0.08], [0.35, 0.0, 0.0], [0.03, 0.0, 0.0], [-0.01, 0.0, 0.0]];
 const RATIOS: [f64; N_JOINTS] = [160.0, 150.0, 140.0, 60.0, 60.0, 46.0];
 const ROTOR_INERTIAS: [f64; N_JOINTS] = [1.0e-3, 1.0e-3, 1.0e-3, 1.5e-4, 1.5e-4, 1.5e-4];
 /// Torque (= back-EMF) constant (N.m/A = V.s/rad) and winding resistance (ohm) of the
@@ -323,8 +310,7 @@ const SRC_COM: &str = "estimate: link envelope centre; J3 casing COM behind the 
 const SRC_INERTIA: &str = "estimate: solid box of the link's mass over its rough envelope (see LINK_ENVELOPES)";
 const SRC_RATIO: &str = "estimate: max joint speed and a ~4000 rpm servo (AM100iB.md)";
 const SRC_ROTOR: &str = "estimate: AM100iB.md (FANUC alpha-iS class servos)";
-const SRC_VISCOUS: &str =
-    "estimate: ~5 % of the servo's rated torque (J1-J3 ~8 N.m, J4-J6 ~1.5 N.m) lost at 4000 rpm";
+const SRC_VISCOUS: &str = "estimate: ~5 % of the servo's rated torque (J1-J3 ~8 N.m, J4-J6 ~1.5 N.m) lost at 4000 rpm";
 const SRC_COULOMB: &str = "estimate: ~4 % of the servo's rated torque (J1-J3 ~8 N.m, J4-J6 ~1.5 N.m)";
 const SRC_COULOMB_SPEED: &str =
     "choice: 10 rad/s (~95 rpm, 2 % of top speed) keeps the friction smooth enough for the default step";
@@ -334,7 +320,8 @@ const SRC_TORQUE_CONSTANT: &str = "estimate: the winding is chosen so that the b
      (J4-J6) motors; Kt = Ke in SI for an ideal machine";
 const SRC_RESISTANCE: &str = "estimate: copper loss at the rated torque of a few % of the rated output: J1-J3 (alpha-iS 8 class, \
      ~8 N.m, ~2.5 kW) ~100 W at 13 A gives ~0.6 ohm; J4-J6 (beta/alpha-iS 1-2 class, ~1.5 N.m, ~0.5 kW) ~30 W at 2.5 A gives ~5 ohm";
-const SRC_STOP: &str = "choice: 15 Hz, damping ratio 0.7 against the reflected rotor inertia N^2 Jm; stable at the default step";
+const SRC_STOP: &str =
+    "choice: 15 Hz, damping ratio 0.7 against the reflected rotor inertia N^2 Jm; stable at the default step";
 const SRC_GRAVITY: &str = "standard gravity, floor mounting";
 const SRC_PAYLOAD: &str = "default: no payload (the paper's tests are at the bare flange)";
 const SRC_TOOL: &str = "default: TCP at the flange centre, as in the paper's tests";
@@ -370,7 +357,14 @@ pub fn parameter_table() -> Vec<ParamSpec> {
     }
     for l in 0..N_JOINTS {
         let n = l + 1;
-        row(ParamId::LinkMass(l), format!("link[{n}].mass"), Quantity::Mass, format!("mass of link {n}, {}", LINK_NAMES[l]), SRC_MASS, Some(0.0));
+        row(
+            ParamId::LinkMass(l),
+            format!("link[{n}].mass"),
+            Quantity::Mass,
+            format!("mass of link {n}, {}", LINK_NAMES[l]),
+            SRC_MASS,
+            Some(0.0),
+        );
         for (a, an) in AXES.iter().enumerate() {
             row(
                 ParamId::LinkCom { link: l, axis: a },
@@ -392,9 +386,23 @@ pub fn parameter_table() -> Vec<ParamSpec> {
             );
         }
     }
-    row(ParamId::PayloadMass, "payload.mass".into(), Quantity::Mass, "payload mass carried by the flange".into(), SRC_PAYLOAD, Some(0.0));
+    row(
+        ParamId::PayloadMass,
+        "payload.mass".into(),
+        Quantity::Mass,
+        "payload mass carried by the flange".into(),
+        SRC_PAYLOAD,
+        Some(0.0),
+    );
     for (a, an) in AXES.iter().enumerate() {
-        row(ParamId::PayloadCom(a), format!("payload.com.{an}"), Quantity::Length, format!("{an} of the payload's centre of mass in the flange frame"), SRC_PAYLOAD, None);
+        row(
+            ParamId::PayloadCom(a),
+            format!("payload.com.{an}"),
+            Quantity::Length,
+            format!("{an} of the payload's centre of mass in the flange frame"),
+            SRC_PAYLOAD,
+            None,
+        );
     }
     for (c, cn) in INERTIA_COMPONENTS.iter().enumerate() {
         row(
@@ -408,33 +416,131 @@ pub fn parameter_table() -> Vec<ParamSpec> {
     }
     for d in 0..N_JOINTS {
         let n = d + 1;
-        row(ParamId::Ratio(d), format!("drive[{n}].ratio"), Quantity::Ratio, format!("gear ratio of axis {n}: motor speed / joint speed (the paper's mechanical advantage)"), SRC_RATIO, Some(MIN_RATIO));
-        row(ParamId::RotorInertia(d), format!("drive[{n}].rotorInertia"), Quantity::Inertia, format!("rotor inertia of motor {n} on its shaft; the joint sees ratio^2 times it"), SRC_ROTOR, Some(0.0));
-        row(ParamId::Viscous(d), format!("drive[{n}].viscous"), Quantity::RotationalDamping, format!("viscous friction coefficient on motor shaft {n}"), SRC_VISCOUS, Some(0.0));
-        row(ParamId::Coulomb(d), format!("drive[{n}].coulomb"), Quantity::Torque, format!("Coulomb friction torque on motor shaft {n}, smoothed by tanh(speed / coulombSpeed)"), SRC_COULOMB, Some(0.0));
-        row(ParamId::CoulombSpeed(d), format!("drive[{n}].coulombSpeed"), Quantity::AngularVelocity, format!("motor speed at which motor {n}'s Coulomb friction reaches tanh(1) = 76 % of its value"), SRC_COULOMB_SPEED, Some(MIN_COULOMB_SPEED));
+        row(
+            ParamId::Ratio(d),
+            format!("drive[{n}].ratio"),
+            Quantity::Ratio,
+            format!("gear ratio of axis {n}: motor speed / joint speed (the paper's mechanical advantage)"),
+            SRC_RATIO,
+            Some(MIN_RATIO),
+        );
+        row(
+            ParamId::RotorInertia(d),
+            format!("drive[{n}].rotorInertia"),
+            Quantity::Inertia,
+            format!("rotor inertia of motor {n} on its shaft; the joint sees ratio^2 times it"),
+            SRC_ROTOR,
+            Some(0.0),
+        );
+        row(
+            ParamId::Viscous(d),
+            format!("drive[{n}].viscous"),
+            Quantity::RotationalDamping,
+            format!("viscous friction coefficient on motor shaft {n}"),
+            SRC_VISCOUS,
+            Some(0.0),
+        );
+        row(
+            ParamId::Coulomb(d),
+            format!("drive[{n}].coulomb"),
+            Quantity::Torque,
+            format!("Coulomb friction torque on motor shaft {n}, smoothed by tanh(speed / coulombSpeed)"),
+            SRC_COULOMB,
+            Some(0.0),
+        );
+        row(
+            ParamId::CoulombSpeed(d),
+            format!("drive[{n}].coulombSpeed"),
+            Quantity::AngularVelocity,
+            format!("motor speed at which motor {n}'s Coulomb friction reaches tanh(1) = 76 % of its value"),
+            SRC_COULOMB_SPEED,
+            Some(MIN_COULOMB_SPEED),
+        );
     }
     for j in 0..N_JOINTS {
         let n = j + 1;
         let conv = if j == 2 { " (controller convention: relative to the horizontal)" } else { "" };
-        row(ParamId::LowerLimit(j), format!("joint[{n}].lowerLimit"), Quantity::Angle, format!("lower limit of J{n}{conv}; the hard stop acts below it"), SRC_LIMITS, None);
-        row(ParamId::UpperLimit(j), format!("joint[{n}].upperLimit"), Quantity::Angle, format!("upper limit of J{n}{conv}; the hard stop acts above it"), SRC_LIMITS, None);
-        row(ParamId::MaxSpeed(j), format!("joint[{n}].maxSpeed"), Quantity::AngularVelocity, format!("maximum speed of J{n} (informative: URDF, trajectory generation)"), SRC_LIMITS, Some(0.0));
-        row(ParamId::StopStiffness(j), format!("joint[{n}].stopStiffness"), Quantity::RotationalStiffness, format!("stiffness of J{n}'s hard stops"), SRC_STOP, Some(0.0));
-        row(ParamId::StopDamping(j), format!("joint[{n}].stopDamping"), Quantity::RotationalDamping, format!("damping of J{n}'s hard stops, only while past a limit"), SRC_STOP, Some(0.0));
+        row(
+            ParamId::LowerLimit(j),
+            format!("joint[{n}].lowerLimit"),
+            Quantity::Angle,
+            format!("lower limit of J{n}{conv}; the hard stop acts below it"),
+            SRC_LIMITS,
+            None,
+        );
+        row(
+            ParamId::UpperLimit(j),
+            format!("joint[{n}].upperLimit"),
+            Quantity::Angle,
+            format!("upper limit of J{n}{conv}; the hard stop acts above it"),
+            SRC_LIMITS,
+            None,
+        );
+        row(
+            ParamId::MaxSpeed(j),
+            format!("joint[{n}].maxSpeed"),
+            Quantity::AngularVelocity,
+            format!("maximum speed of J{n} (informative: URDF, trajectory generation)"),
+            SRC_LIMITS,
+            Some(0.0),
+        );
+        row(
+            ParamId::StopStiffness(j),
+            format!("joint[{n}].stopStiffness"),
+            Quantity::RotationalStiffness,
+            format!("stiffness of J{n}'s hard stops"),
+            SRC_STOP,
+            Some(0.0),
+        );
+        row(
+            ParamId::StopDamping(j),
+            format!("joint[{n}].stopDamping"),
+            Quantity::RotationalDamping,
+            format!("damping of J{n}'s hard stops, only while past a limit"),
+            SRC_STOP,
+            Some(0.0),
+        );
     }
     for (a, an) in AXES.iter().enumerate() {
-        row(ParamId::Gravity(a), format!("gravity.{an}"), Quantity::Acceleration, format!("{an} of the gravitational acceleration in WORLD (wall or ceiling mounting: rotate it)"), SRC_GRAVITY, None);
+        row(
+            ParamId::Gravity(a),
+            format!("gravity.{an}"),
+            Quantity::Acceleration,
+            format!("{an} of the gravitational acceleration in WORLD (wall or ceiling mounting: rotate it)"),
+            SRC_GRAVITY,
+            None,
+        );
     }
     for (a, an) in AXES.iter().enumerate() {
-        row(ParamId::ToolOffset(a), format!("tool.{an}"), Quantity::Length, format!("{an} of the TCP in the flange frame"), SRC_TOOL, None);
+        row(
+            ParamId::ToolOffset(a),
+            format!("tool.{an}"),
+            Quantity::Length,
+            format!("{an} of the TCP in the flange frame"),
+            SRC_TOOL,
+            None,
+        );
     }
     for (a, an) in ["w", "p", "r"].iter().enumerate() {
-        row(ParamId::ToolOrientation(a), format!("tool.{an}"), Quantity::Angle, format!("Fanuc {} of the tool frame relative to the flange frame", an.to_uppercase()), SRC_TOOL, None);
+        row(
+            ParamId::ToolOrientation(a),
+            format!("tool.{an}"),
+            Quantity::Angle,
+            format!("Fanuc {} of the tool frame relative to the flange frame", an.to_uppercase()),
+            SRC_TOOL,
+            None,
+        );
     }
     for m in 0..N_JOINTS {
         let n = m + 1;
-        row(ParamId::TorqueConstant(m), format!("motor[{n}].torqueConstant"), Quantity::TorqueConstant, format!("torque constant Kt of motor {n}: motor[{n}].current = drive[{n}].torque / Kt"), SRC_TORQUE_CONSTANT, Some(MIN_TORQUE_CONSTANT));
+        row(
+            ParamId::TorqueConstant(m),
+            format!("motor[{n}].torqueConstant"),
+            Quantity::TorqueConstant,
+            format!("torque constant Kt of motor {n}: motor[{n}].current = drive[{n}].torque / Kt"),
+            SRC_TORQUE_CONSTANT,
+            Some(MIN_TORQUE_CONSTANT),
+        );
         row(ParamId::BackEmfConstant(m), format!("motor[{n}].backEmfConstant"), Quantity::BackEmfConstant, format!("back-EMF constant Ke of motor {n}: motor[{n}].voltage = R i + Ke motor[{n}].speed; Ke = Kt in SI for an ideal machine (otherwise the electrical energy is not drive work + copper loss)"), SRC_TORQUE_CONSTANT, Some(0.0));
         row(ParamId::Resistance(m), format!("motor[{n}].resistance"), Quantity::Resistance, format!("winding resistance R of motor {n} (equivalent DC motor; no inductance: L/R of a few ms is below the communication step)"), SRC_RESISTANCE, Some(0.0));
     }

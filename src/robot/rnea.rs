@@ -11,8 +11,8 @@
 //! origins, centres of mass and products of inertia, a third of the products drop out
 //! (criterion: inverse dynamics 268 -> 174 ns).
 
-use super::joints::JOINT_AXES;
 use super::dynamics::{DynamicModel, JointRotations};
+use super::joints::JOINT_AXES;
 use super::structure::{symmetric_mul_sparse, Am100ib, Dense, Sparse3, Structure, StructureKind};
 use super::unroll::unroll;
 use super::{Vec3, Vec6, N_JOINTS};

@@ -253,8 +253,11 @@ mod tests {
         let product_xy = |i: &mut Inertia| i.xy = 0.001;
         let product_xz = |i: &mut Inertia| i.xz = 0.001;
         let product_yz = |i: &mut Inertia| i.yz = 0.001;
-        let cases: [(&str, &dyn Fn(&mut Inertia), StructureKind); 3] =
-            [("xy", &product_xy, StructureKind::Dense), ("xz", &product_xz, StructureKind::Am100ib), ("yz", &product_yz, StructureKind::Dense)];
+        let cases: [(&str, &dyn Fn(&mut Inertia), StructureKind); 3] = [
+            ("xy", &product_xy, StructureKind::Dense),
+            ("xz", &product_xz, StructureKind::Am100ib),
+            ("yz", &product_yz, StructureKind::Dense),
+        ];
         for (name, set, expected) in cases {
             let mut params = RobotParams::default();
             params.payload.mass = 2.0;

@@ -220,7 +220,11 @@ pub fn urdf_model(params: &RobotParams) -> Urdf {
                 name: format!("joint_{}", i + 1),
                 hardware_interface: "hardware_interface/EffortJointInterface".into(),
             },
-            actuator: Actuator { name: format!("motor_{}", i + 1), mechanical_reduction: d.ratio, motor_inertia: d.rotor_inertia },
+            actuator: Actuator {
+                name: format!("motor_{}", i + 1),
+                mechanical_reduction: d.ratio,
+                motor_inertia: d.rotor_inertia,
+            },
         });
     }
     // URDF rpy is R = Rz(yaw) Ry(pitch) Rx(roll) about fixed axes: the same as Fanuc W, P, R.
@@ -263,7 +267,8 @@ mod tests {
     #[test]
     fn urdf_parses_back_to_the_parameter_table() {
         let mut p = RobotParams::default();
-        p.payload = Inertial { mass: 4.0, com: Vec3::new(0.0, 0.01, 0.1), inertia: Inertia::solid_box(4.0, [0.1, 0.1, 0.2]) };
+        p.payload =
+            Inertial { mass: 4.0, com: Vec3::new(0.0, 0.01, 0.1), inertia: Inertia::solid_box(4.0, [0.1, 0.1, 0.2]) };
         p.tool.offset = Vec3::new(0.0, 0.0, 0.25);
         p.tool.wpr = Vec3::new(0.1, -0.2, 0.3);
         let back = parse_urdf(&to_urdf(&p)).unwrap();

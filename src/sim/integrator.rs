@@ -67,7 +67,14 @@ pub fn rk4_step(system: &RobotSystem, state: &State, inputs: &MotorInputs, h: f6
 /// Integrate `state` from `t` to `t_end` with steps of at most `h`. On failure the
 /// state is left as it was at the returned [`Diverged::time`]; the caller decides
 /// whether to keep it or restore the state from before the call.
-pub fn advance(system: &RobotSystem, state: &mut State, t: f64, t_end: f64, h: f64, inputs: &MotorInputs) -> Result<(), Diverged> {
+pub fn advance(
+    system: &RobotSystem,
+    state: &mut State,
+    t: f64,
+    t_end: f64,
+    h: f64,
+    inputs: &MotorInputs,
+) -> Result<(), Diverged> {
     let span = t_end - t;
     if span <= 0.0 {
         return Ok(());
@@ -86,12 +93,13 @@ pub fn advance(system: &RobotSystem, state: &mut State, t: f64, t_end: f64, h: f
     for k in 0..n {
         let t_k = t + k as f64 * h;
         let step = if k + 1 == n { t_end - t_k } else { h };
-        let next = rk4(system, state, &held, step, rate).ok_or_else(|| Diverged {
-            time: t_k,
-            reason: "the inertia matrix is not positive definite".into(),
-        })?;
+        let next = rk4(system, state, &held, step, rate)
+            .ok_or_else(|| Diverged { time: t_k, reason: "the inertia matrix is not positive definite".into() })?;
         if !next.is_finite() {
-            return Err(Diverged { time: t_k, reason: format!("the state became non-finite in the step from t = {t_k} s") });
+            return Err(Diverged {
+                time: t_k,
+                reason: format!("the state became non-finite in the step from t = {t_k} s"),
+            });
         }
         if let Some(i) = next.theta_dot.iter().position(|w| w.abs() > DIVERGENCE_SPEED) {
             return Err(Diverged {

@@ -40,7 +40,15 @@ pub struct Rate {
 
 impl State {
     pub fn at_rest(theta: Vec6, theta_dot: Vec6) -> Self {
-        State { theta, theta_dot, drive_work: 0.0, friction_loss: 0.0, stop_work: 0.0, electrical_energy: 0.0, copper_loss: 0.0 }
+        State {
+            theta,
+            theta_dot,
+            drive_work: 0.0,
+            friction_loss: 0.0,
+            stop_work: 0.0,
+            electrical_energy: 0.0,
+            copper_loss: 0.0,
+        }
     }
 
     /// `self + h * rate`.
@@ -80,7 +88,8 @@ pub struct HeldInputs {
 impl HeldInputs {
     #[inline(always)]
     pub fn new(system: &RobotSystem, motor: &MotorInputs) -> Self {
-        let loads: [CurrentLoad; N_JOINTS] = std::array::from_fn(|i| CurrentLoad::new(&system.params.motors[i], motor.drive_torque[i]));
+        let loads: [CurrentLoad; N_JOINTS] =
+            std::array::from_fn(|i| CurrentLoad::new(&system.params.motors[i], motor.drive_torque[i]));
         let copper_power = loads.iter().map(|l| l.copper_loss).sum();
         HeldInputs { motor: *motor, loads, copper_power }
     }
@@ -130,4 +139,3 @@ impl Rate {
         }
     }
 }
-

@@ -238,7 +238,8 @@ pub fn in_state<M: Subject>(state: State) -> Inst<M> {
         },
         State::StepComplete => to_step_complete(&f),
         State::StepFailed => {
-            let discarding = M::DISCARDING_INPUT.expect("StepFailed: the model never discards a step, the state cannot be reached");
+            let discarding =
+                M::DISCARDING_INPUT.expect("StepFailed: the model never discards a step, the state cannot be reached");
             to_step_complete(&f);
             assert_eq!(f.set_real(&[M::REAL_INPUT], &[discarding]), fmi2OK, "{}", f.last());
             assert_eq!(f.step(0.01), fmi2Discard, "{}", f.last());
@@ -370,7 +371,8 @@ pub fn call<M: Subject>(c: fmi2Component, name: &str, fx: &Fixtures<M>) -> Optio
             }
             "fmi2DeSerializeFMUstate" => {
                 let mut p = null_mut();
-                let st = api::de_serialize_fmu_state::<M>(c, fx.bytes.as_ptr() as *const c_char, fx.bytes.len(), &mut p);
+                let st =
+                    api::de_serialize_fmu_state::<M>(c, fx.bytes.as_ptr() as *const c_char, fx.bytes.len(), &mut p);
                 assert_eq!(st == fmi2OK, !p.is_null());
                 h.free_state(&mut p);
                 st
@@ -379,9 +381,7 @@ pub fn call<M: Subject>(c: fmi2Component, name: &str, fx: &Fixtures<M>) -> Optio
                 api::get_directional_derivative::<M>(c, &M::REAL, 1, &M::REAL_INPUT, 1, &1.0, r.as_mut_ptr())
             }
             "fmi2SetRealInputDerivatives" => api::set_real_input_derivatives::<M>(c, &M::REAL_INPUT, 1, &1, &1.0),
-            "fmi2GetRealOutputDerivatives" => {
-                api::get_real_output_derivatives::<M>(c, &M::REAL, 1, &1, r.as_mut_ptr())
-            }
+            "fmi2GetRealOutputDerivatives" => api::get_real_output_derivatives::<M>(c, &M::REAL, 1, &1, r.as_mut_ptr()),
             "fmi2DoStep" => api::do_step::<M>(c, time, 0.01, 0),
             "fmi2CancelStep" => api::cancel_step::<M>(c),
             "fmi2GetStatus" => api::get_status::<M>(c, fmi2DoStepStatus, &mut st),
@@ -487,7 +487,12 @@ pub fn walk<M: Subject>() -> Walked {
         for (input, h) in NEVER_DISCARD_PROBES {
             let f = in_state::<M>(State::StepComplete);
             assert_eq!(f.set_real(&[M::REAL_INPUT], &[input]), fmi2OK, "{}", f.last());
-            assert_eq!(f.step(h), fmi2OK, "input {input}, step {h}: a model without DISCARDING_INPUT must not discard: {}", f.last());
+            assert_eq!(
+                f.step(h),
+                fmi2OK,
+                "input {input}, step {h}: a model without DISCARDING_INPUT must not discard: {}",
+                f.last()
+            );
             assert_eq!(f.state(), State::StepComplete);
         }
     }

@@ -106,7 +106,15 @@ impl<M: FmuModel> Inst<M> {
         let g = CString::new(guid::<M>()).unwrap();
         let f = callbacks(&log);
         let c = unsafe {
-            api::instantiate::<M>(name.as_ptr(), fmi2CoSimulation, g.as_ptr(), c"file:///tmp/resources".as_ptr(), &f, 0, 0)
+            api::instantiate::<M>(
+                name.as_ptr(),
+                fmi2CoSimulation,
+                g.as_ptr(),
+                c"file:///tmp/resources".as_ptr(),
+                &f,
+                0,
+                0,
+            )
         };
         assert!(!c.is_null());
         Inst { c, log, _m: PhantomData }

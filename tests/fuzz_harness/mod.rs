@@ -28,11 +28,11 @@ use std::ffi::{c_char, CString};
 use std::ptr::{null, null_mut};
 use std::sync::OnceLock;
 
+use fanuc_am100ib::controller_fmu::ControllerFmu;
 use fanuc_am100ib::fmi2::api;
 use fanuc_am100ib::fmi2::state_machine::State;
 use fanuc_am100ib::fmi2::types::*;
 use fanuc_am100ib::fmi2::{guid, FmuModel};
-use fanuc_am100ib::controller_fmu::ControllerFmu;
 use fanuc_am100ib::fmu::RobotFmu;
 use fmi2Status::*;
 
@@ -47,7 +47,8 @@ pub trait Fuzzed: FmuModel + 'static {
 
 impl Fuzzed for RobotFmu {
     // drive[1..6].torque
-    const RUN_INPUTS: &'static [(u32, f64)] = &[(101, 1.0), (102, -2.0), (103, 3.0), (104, -1.0), (105, 0.5), (106, -0.2)];
+    const RUN_INPUTS: &'static [(u32, f64)] =
+        &[(101, 1.0), (102, -2.0), (103, 3.0), (104, -1.0), (105, 0.5), (106, -0.2)];
 }
 
 impl Fuzzed for ControllerFmu {
@@ -113,12 +114,48 @@ impl<'a> Bytes<'a> {
 }
 
 const NASTY: [f64; 22] = [
-    0.0, -0.0, 1.0, -1.0, 0.5, 0.01, 1e-3, 1e-6, 3.0, -3.0, 1e12, -1e12, 1e300, -1e300, 1e-300, 5e-324,
-    f64::MAX, f64::MIN, f64::NAN, f64::INFINITY, f64::NEG_INFINITY, 0.1,
+    0.0,
+    -0.0,
+    1.0,
+    -1.0,
+    0.5,
+    0.01,
+    1e-3,
+    1e-6,
+    3.0,
+    -3.0,
+    1e12,
+    -1e12,
+    1e300,
+    -1e300,
+    1e-300,
+    5e-324,
+    f64::MAX,
+    f64::MIN,
+    f64::NAN,
+    f64::INFINITY,
+    f64::NEG_INFINITY,
+    0.1,
 ];
 /// Communication step sizes: usual, zero, negative, non-finite, tiny, huge.
-const STEPS: [f64; 16] =
-    [0.01, 0.01, 0.001, 0.1, 0.0, -0.0, -0.01, f64::NAN, f64::INFINITY, f64::NEG_INFINITY, 1e300, 1e-300, 5e-324, 1e9, 1e-12, f64::MAX];
+const STEPS: [f64; 16] = [
+    0.01,
+    0.01,
+    0.001,
+    0.1,
+    0.0,
+    -0.0,
+    -0.01,
+    f64::NAN,
+    f64::INFINITY,
+    f64::NEG_INFINITY,
+    1e300,
+    1e-300,
+    5e-324,
+    1e9,
+    1e-12,
+    f64::MAX,
+];
 
 fn real(b: &mut Bytes) -> f64 {
     if b.one_in(4) {
@@ -152,7 +189,8 @@ const URIS: &[&[u8]] = &[
     b"file:///\xff\xfe/\xc3",
     b"\xff\xfe",
 ];
-const CATEGORIES: &[&[u8]] = &[b"logAll", b"logCalls", b"logStatusError", b"logStatusWarning", b"logBogus", b"", b"\xff\xfe"];
+const CATEGORIES: &[&[u8]] =
+    &[b"logAll", b"logCalls", b"logStatusError", b"logStatusWarning", b"logBogus", b"", b"\xff\xfe"];
 
 /// Every value reference of the model, as the fuzzer's "known" ones.
 fn known_vrs<M: Fuzzed>() -> &'static [u32] {
@@ -322,7 +360,10 @@ impl<M: Fuzzed> Run<M> {
                 }
                 2 => {
                     let (start, stop, defined) = (real(b), real(b), b.u8() as i32 % 3);
-                    (format!("fmi2SetupExperiment(start={start}, stop={stop}, defined={defined})"), api::setup_experiment::<M>(c, b.u8() as i32, real(b), start, defined, stop))
+                    (
+                        format!("fmi2SetupExperiment(start={start}, stop={stop}, defined={defined})"),
+                        api::setup_experiment::<M>(c, b.u8() as i32, real(b), start, defined, stop),
+                    )
                 }
                 3 => ("fmi2EnterInitializationMode".into(), api::enter_initialization_mode::<M>(c)),
                 4 => ("fmi2ExitInitializationMode".into(), api::exit_initialization_mode::<M>(c)),
@@ -368,9 +409,18 @@ impl<M: Fuzzed> Run<M> {
                 18 => self.debug_logging(b, c),
                 _ => match b.u8() % 4 {
                     0 => ("fmi2CancelStep".into(), api::cancel_step::<M>(c)),
-                    1 => ("fmi2GetDirectionalDerivative".into(), api::get_directional_derivative::<M>(c, null(), 3, null(), 2, null(), null_mut())),
-                    2 => ("fmi2SetRealInputDerivatives".into(), api::set_real_input_derivatives::<M>(c, null(), 5, null(), null())),
-                    _ => ("fmi2GetRealOutputDerivatives".into(), api::get_real_output_derivatives::<M>(c, null(), 5, null(), null_mut())),
+                    1 => (
+                        "fmi2GetDirectionalDerivative".into(),
+                        api::get_directional_derivative::<M>(c, null(), 3, null(), 2, null(), null_mut()),
+                    ),
+                    2 => (
+                        "fmi2SetRealInputDerivatives".into(),
+                        api::set_real_input_derivatives::<M>(c, null(), 5, null(), null()),
+                    ),
+                    _ => (
+                        "fmi2GetRealOutputDerivatives".into(),
+                        api::get_real_output_derivatives::<M>(c, null(), 5, null(), null_mut()),
+                    ),
                 },
             }
         };
@@ -420,7 +470,8 @@ impl<M: Fuzzed> Run<M> {
             && g.as_ref().is_some_and(|g| g.as_bytes() == ours.as_bytes())
             && fmu_type == fmi2CoSimulation
             && functions == &good as *const _;
-        self.trace.push(format!("fmi2Instantiate(#{k}, name={name:?}, guid={g:?}, uri={uri:?}, type={fmu_type}) -> {c:?}"));
+        self.trace
+            .push(format!("fmi2Instantiate(#{k}, name={name:?}, guid={g:?}, uri={uri:?}, type={fmu_type}) -> {c:?}"));
         if c.is_null() == valid {
             self.fail(&format!("fmi2Instantiate: valid={valid} but got {c:?}"));
         }
@@ -444,7 +495,13 @@ impl<M: Fuzzed> Run<M> {
         let null_value = b.one_in(10);
         let set = b.u8() % 2 == 0;
         let kind = b.u8() % 4;
-        let name = format!("fmi2{}{}(vr={:?}, nvr={nvr}, vr NULL={}, value NULL={null_value})", if set { "Set" } else { "Get" }, ["Real", "Integer", "Boolean", "String"][kind as usize], vr, vp.is_null());
+        let name = format!(
+            "fmi2{}{}(vr={:?}, nvr={nvr}, vr NULL={}, value NULL={null_value})",
+            if set { "Set" } else { "Get" },
+            ["Real", "Integer", "Boolean", "String"][kind as usize],
+            vr,
+            vp.is_null()
+        );
         let status = match (set, kind) {
             (true, 0) => {
                 let v: Vec<f64> = (0..len).map(|_| real(b)).collect();
@@ -457,12 +514,20 @@ impl<M: Fuzzed> Run<M> {
             (true, 1) | (true, 2) => {
                 let v: Vec<i32> = (0..len).map(|_| b.pick(&[0, 1, 2, -1, i32::MIN, i32::MAX])).collect();
                 let p = if null_value { null() } else { v.as_ptr() };
-                if kind == 1 { api::set_integer::<M>(c, vp, nvr, p) } else { api::set_boolean::<M>(c, vp, nvr, p) }
+                if kind == 1 {
+                    api::set_integer::<M>(c, vp, nvr, p)
+                } else {
+                    api::set_boolean::<M>(c, vp, nvr, p)
+                }
             }
             (false, 1) | (false, 2) => {
                 let mut v = vec![0; len];
                 let p = if null_value { null_mut() } else { v.as_mut_ptr() };
-                if kind == 1 { api::get_integer::<M>(c, vp, nvr, p) } else { api::get_boolean::<M>(c, vp, nvr, p) }
+                if kind == 1 {
+                    api::get_integer::<M>(c, vp, nvr, p)
+                } else {
+                    api::get_boolean::<M>(c, vp, nvr, p)
+                }
             }
             (true, _) => {
                 let owned: Vec<Option<CString>> = (0..len).map(|_| c_string(b, NAMES)).collect();
@@ -491,7 +556,13 @@ impl<M: Fuzzed> Run<M> {
         self.check_size_then(b, c, s, n)
     }
 
-    unsafe fn check_size_then(&mut self, b: &mut Bytes, c: fmi2Component, s: fmi2FMUstate, n: usize) -> (String, fmi2Status) {
+    unsafe fn check_size_then(
+        &mut self,
+        b: &mut Bytes,
+        c: fmi2Component,
+        s: fmi2FMUstate,
+        n: usize,
+    ) -> (String, fmi2Status) {
         let size = match b.u8() % 8 {
             0 => n.saturating_sub(1),
             1 => n + 1,
@@ -536,7 +607,8 @@ impl<M: Fuzzed> Run<M> {
     }
 
     unsafe fn status(&mut self, b: &mut Bytes, c: fmi2Component) -> (String, fmi2Status) {
-        let kind = b.pick(&[fmi2DoStepStatus, fmi2PendingStatus, fmi2LastSuccessfulTime, fmi2Terminated, -1, 4, i32::MAX]);
+        let kind =
+            b.pick(&[fmi2DoStepStatus, fmi2PendingStatus, fmi2LastSuccessfulTime, fmi2Terminated, -1, 4, i32::MAX]);
         let null_value = b.one_in(8);
         let mut st = fmi2OK;
         let mut r = 0.0;
@@ -555,12 +627,19 @@ impl<M: Fuzzed> Run<M> {
             (_, false) => api::get_string_status::<M>(c, kind, &mut s),
             (_, true) => api::get_string_status::<M>(c, kind, null_mut()),
         };
-        (format!("fmi2Get{}Status(kind={kind}, value NULL={null_value})", ["", "Real", "Integer", "Boolean", "String"][which as usize]), status)
+        (
+            format!(
+                "fmi2Get{}Status(kind={kind}, value NULL={null_value})",
+                ["", "Real", "Integer", "Boolean", "String"][which as usize]
+            ),
+            status,
+        )
     }
 
     unsafe fn debug_logging(&mut self, b: &mut Bytes, c: fmi2Component) -> (String, fmi2Status) {
         let len = b.below(4);
-        let owned: Vec<Option<CString>> = (0..len).map(|_| if b.one_in(6) { None } else { c_string(b, CATEGORIES) }).collect();
+        let owned: Vec<Option<CString>> =
+            (0..len).map(|_| if b.one_in(6) { None } else { c_string(b, CATEGORIES) }).collect();
         let ptrs: Vec<fmi2String> = owned.iter().map(|s| s.as_ref().map_or(null(), |s| s.as_ptr())).collect();
         let n = if b.one_in(3) { b.below(len + 1) } else { len };
         let p = if b.one_in(8) { null() } else { ptrs.as_ptr() };
@@ -598,7 +677,13 @@ impl<M: Fuzzed> Run<M> {
 /// A normal run from Instantiated: setup, init, inputs, 10 steps; every Real as bits.
 fn normal_run<M: Fuzzed>(c: fmi2Component) -> Vec<u64> {
     let vrs = &per_model::<M, Reals>(|| {
-        Reals(M::variables().iter().filter(|v| v.var_type == fanuc_am100ib::variables::VarType::Real).map(|v| v.value_reference).collect())
+        Reals(
+            M::variables()
+                .iter()
+                .filter(|v| v.var_type == fanuc_am100ib::variables::VarType::Real)
+                .map(|v| v.value_reference)
+                .collect(),
+        )
     })
     .0;
     let mut out = Vec::new();

@@ -62,7 +62,15 @@ impl Fmu {
         let g = CString::new(guid::<R>()).unwrap();
         let res = c"file:///tmp/resources";
         let c = unsafe {
-            api::instantiate::<R>(name.as_ptr(), fmi2CoSimulation, g.as_ptr(), res.as_ptr(), &functions, fmi2False, fmi2False)
+            api::instantiate::<R>(
+                name.as_ptr(),
+                fmi2CoSimulation,
+                g.as_ptr(),
+                res.as_ptr(),
+                &functions,
+                fmi2False,
+                fmi2False,
+            )
         };
         assert!(!c.is_null());
         Fmu { c, log }
@@ -169,7 +177,8 @@ impl Fmu {
     /// Deserialize `bytes` and set the instance to that state.
     pub fn restore_serialized(&self, bytes: &[u8]) {
         let mut s = null_mut();
-        let st = unsafe { api::de_serialize_fmu_state::<R>(self.c, bytes.as_ptr() as *const c_char, bytes.len(), &mut s) };
+        let st =
+            unsafe { api::de_serialize_fmu_state::<R>(self.c, bytes.as_ptr() as *const c_char, bytes.len(), &mut s) };
         assert_eq!(st, fmi2OK, "{}", self.last());
         assert_eq!(self.set_state(s), fmi2OK, "{}", self.last());
         assert_eq!(self.free_state(&mut s), fmi2OK);

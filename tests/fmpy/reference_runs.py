@@ -1,0 +1,148 @@
+"""Reference runs of both FMUs, stored bit for bit in tests/data/reference/ and replayed by
+test_reference_runs.py: a refactoring that claims "behaviour unchanged" must reproduce them to
+the last bit, through the built binaries and the FMI C API.
+
+Two runs, each recording every Real variable of every FMU involved (value references from the
+modelDescription, so the files do not depend on Rust internals):
+- robot_impact: the robot alone, 2 s at 10 ms communication steps, a 6 kg payload, friction
+  inputs on every axis and constant drive torques that throw J2 into its hard stop (an impact);
+  its FMU state is serialized at t = 1 s.
+- closed_loop: experiment 1 (controller FMU + robot FMU, sequential master, 1 ms, internal
+  friction), every 10th step recorded; both FMUs' states are serialized at t = 1 s.
+
+Regenerate only when the physics is changed on purpose (say why in the commit):
+    .venv/bin/python tests/fmpy/reference_runs.py target/fmu/FanucAM100iB.fmu \
+        target/fmu/FanucAM100iBController.fmu tests/data/reference
+"""
+import json
+import pathlib
+import sys
+
+import numpy as np
+from fmpy import extract, read_model_description
+from fmpy.fmi2 import FMU2Slave
+
+IMPACT_TORQUES = [0.3, 2.5, -0.4, 0.05, -0.05, 0.02]  # N.m on the motor shafts
+IMPACT_FRICTION = [-0.02, -0.05, 0.01, -0.002, 0.002, -0.001]  # N.m
+PAYLOAD = {"payload.mass": 6.0, "payload.com.z": 0.08}
+SAVE_AT = 1.0
+
+
+class Fmu:
+    def __init__(self, path, name):
+        self.md = read_model_description(path)
+        self.vr = {v.name: v.valueReference for v in self.md.modelVariables}
+        self.reals = [v for v in self.md.modelVariables if v.type == "Real" and v.causality != "parameter"]
+        self.slave = FMU2Slave(
+            guid=self.md.guid,
+            unzipDirectory=extract(path),
+            modelIdentifier=self.md.coSimulation.modelIdentifier,
+            instanceName=name,
+        )
+        self.slave.instantiate()
+
+    def start(self, reals=None, integers=None):
+        self.slave.setupExperiment(startTime=0.0)
+        self.slave.enterInitializationMode()
+        for name, value in (reals or {}).items():
+            self.slave.setReal([self.vr[name]], [value])
+        for name, value in (integers or {}).items():
+            self.slave.setInteger([self.vr[name]], [value])
+        self.slave.exitInitializationMode()
+
+    def set(self, names, values):
+        self.slave.setReal([self.vr[n] for n in names], list(values))
+
+    def get(self, names):
+        return self.slave.getReal([self.vr[n] for n in names])
+
+    def record(self):
+        return self.slave.getReal([v.valueReference for v in self.reals])
+
+    def serialized_state(self):
+        state = self.slave.getFMUstate()
+        data = bytes(self.slave.serializeFMUstate(state))
+        self.slave.freeFMUstate(state)
+        return data
+
+    def close(self):
+        self.slave.terminate()
+        self.slave.freeInstance()
+
+
+def start_angles(experiment_row):
+    return {f"joint[{i}].angle": np.radians(experiment_row[i - 1]) for i in range(1, 7)}
+
+
+def robot_impact(robot_path):
+    """Rows of every Real at t = 0, 0.01, ..., 2.0, and the state serialized at SAVE_AT."""
+    robot = Fmu(robot_path, "reference robot")
+    robot.start(reals=PAYLOAD)
+    robot.set([f"drive[{i}].torque" for i in range(1, 7)], IMPACT_TORQUES)
+    robot.set([f"drive[{i}].friction" for i in range(1, 7)], IMPACT_FRICTION)
+    rows, saved = [robot.record()], None
+    for k in range(200):
+        robot.slave.doStep(currentCommunicationPoint=k * 0.01, communicationStepSize=0.01)
+        rows.append(robot.record())
+        if k + 1 == round(SAVE_AT / 0.01):
+            saved = robot.serialized_state()
+    robot.close()
+    return {"robot": np.array(rows)}, {"robot": saved}, robot
+
+
+def closed_loop(robot_path, controller_path, h=1e-3, record_every=10):
+    robot = Fmu(robot_path, "reference robot (closed loop)")
+    controller = Fmu(controller_path, "reference controller")
+    controller.start(integers={"trajectory.experiment": 1})
+    start = dict(zip([f"trajectory.start[{i}]" for i in range(1, 7)], controller.get([f"trajectory.start[{i}]" for i in range(1, 7)])))
+    robot.start(reals={f"joint[{i}].angle": start[f"trajectory.start[{i}]"] for i in range(1, 7)})
+    duration = controller.get(["trajectory.duration"])[0]
+    angles = [f"joint[{i}].angle" for i in range(1, 7)]
+    speeds = [f"joint[{i}].speed" for i in range(1, 7)]
+    torques = [f"drive[{i}].torque" for i in range(1, 7)]
+    n = round(duration / h)
+    rows = {"robot": [], "controller": []}
+    saved = {}
+    for k in range(n + 1):
+        controller.set(angles + speeds, robot.get(angles + speeds))
+        robot.set(torques, controller.get(torques))
+        if k % record_every == 0:
+            rows["robot"].append(robot.record())
+            rows["controller"].append(controller.record())
+        if k == round(SAVE_AT / h):
+            saved = {"robot": robot.serialized_state(), "controller": controller.serialized_state()}
+        if k == n:
+            break
+        t = k * h
+        controller.slave.doStep(currentCommunicationPoint=t, communicationStepSize=h)
+        robot.slave.doStep(currentCommunicationPoint=t, communicationStepSize=h)
+    robot.close()
+    controller.close()
+    return {key: np.array(v) for key, v in rows.items()}, saved, (robot, controller)
+
+
+def write(folder, run, rows, saved, fmus):
+    folder = pathlib.Path(folder)
+    folder.mkdir(parents=True, exist_ok=True)
+    meta = {"run": run, "variables": {}, "guid": {}}
+    for key, data in rows.items():
+        (folder / f"{run}.{key}.f64").write_bytes(data.astype("<f8").tobytes())
+        meta["variables"][key] = [v.name for v in fmus[key].reals]
+        meta["guid"][key] = fmus[key].md.guid
+        meta.setdefault("shape", {})[key] = list(data.shape)
+    for key, data in saved.items():
+        (folder / f"{run}.{key}.state").write_bytes(data)
+    (folder / f"{run}.json").write_text(json.dumps(meta, indent=1) + "\n")
+
+
+def main(robot_path, controller_path, folder):
+    rows, saved, robot = robot_impact(robot_path)
+    write(folder, "robot_impact", rows, saved, {"robot": robot})
+    rows, saved, (robot, controller) = closed_loop(robot_path, controller_path)
+    write(folder, "closed_loop", rows, saved, {"robot": robot, "controller": controller})
+
+
+if __name__ == "__main__":
+    if len(sys.argv) != 4:
+        sys.exit(__doc__)
+    main(*sys.argv[1:])

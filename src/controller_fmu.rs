@@ -35,11 +35,12 @@
 use crate::control::computed_torque::DEFAULT_BANDWIDTH_HZ;
 use crate::control::trajectory::{experiment, max_speeds};
 use crate::control::{ComputedTorque, Controller, Gains, Trajectory, EXPERIMENT_COUNT};
+use crate::fmi2::table::Table;
 use crate::fmi2::{FmuModel, ModelError, StepOutcome};
 use crate::robot::params::RobotParams;
 use crate::robot::{Vec6, N_JOINTS};
 use crate::units as u;
-use crate::variables::{axis_of, real, Causality, Initial, Start, VarType, Variability, Variable};
+use crate::{axis_place, place};
 
 /// Defaults of the trajectory parameters: the dwells of `tests/experiments.rs`.
 pub const DEFAULT_EXPERIMENT: i32 = 1;
@@ -171,9 +172,14 @@ impl ControllerFmu {
     fn duration(&self) -> f64 {
         self.controller.as_ref().map_or(f64::NAN, |c| c.trajectory.duration())
     }
+}
 
-    fn unknown(vr: u32) -> ModelError {
-        ModelError(format!("unknown value reference {vr}"))
+/// " (...)" on J3, whose controller angle is not its physical axis angle.
+fn j3_note(i: u32) -> &'static str {
+    if i == 3 {
+        " (controller convention: forearm relative to the horizontal)"
+    } else {
+        ""
     }
 }
 
@@ -186,143 +192,117 @@ speed override, dwells before and after; one of the paper's 11 experiments or gi
 computed-torque control (inverse dynamics of the robot model with default parameters at the reference, through the \
 gears and rotor inertias, friction feedforward, PD feedback critically damped at control.bandwidth). Measured joint \
 angles and speeds in, driving torque of each motor out.";
+    const VERSION: &'static str = env!("CARGO_PKG_VERSION");
     const STATE_FORMAT_VERSION: u32 = 1;
 
-    fn variables() -> Vec<Variable> {
-        use Causality::*;
-        use Variability::*;
+    fn table() -> Table<Self> {
+        let mut t = Table::new();
         let d = Settings::default();
-        let j3 = |i: u32| if i == 3 { " (controller convention: forearm relative to the horizontal)" } else { "" };
-        let mut v = vec![real(
-            "time".into(),
-            VR_TIME,
-            Independent,
-            Continuous,
-            None,
-            Some(u::TIME),
-            "simulation time".into(),
-            None,
-        )];
+        t.independent("time", VR_TIME).unit(u::TIME).description("simulation time").computed(|m: &Self| m.time);
+
+        // Parameters first: the FMU state holds them in this order.
+        t.parameter("trajectory.experiment", VR_EXPERIMENT)
+            .description(format!(
+                "the paper's motion experiment 1..{EXPERIMENT_COUNT} (its start and stop angles); 0: from trajectory.start[i] to trajectory.stop[i]"
+            ))
+            .start(DEFAULT_EXPERIMENT)
+            .integer_rule(|no| {
+                if (0..=EXPERIMENT_COUNT as i32).contains(&no) {
+                    Ok(())
+                } else {
+                    Err(format!("the paper's experiments are 1 to {EXPERIMENT_COUNT}, 0 uses trajectory.start/stop"))
+                }
+            })
+            .stored(place!(|m: Self| m.settings.experiment));
+        for (vr, what, pose) in [(VR_START, "start", d.start), (VR_STOP, "stop", d.stop)] {
+            let place = match what {
+                "start" => axis_place!(|m: Self, i| m.settings.start[i]),
+                _ => axis_place!(|m: Self, i| m.settings.stop[i]),
+            };
+            t.parameter(&format!("trajectory.{what}[{{i}}]"), vr)
+                .axes(6)
+                .unit(u::ANGLE)
+                .description_per_axis(move |i| {
+                    format!(
+                        "{what} angle of J{i}{} when trajectory.experiment = 0 [default: experiment 1's]",
+                        j3_note(i)
+                    )
+                })
+                .start_per_axis(move |i| pose[i])
+                .stored_axis(place);
+        }
+        t.parameter("trajectory.override", VR_OVERRIDE)
+            .description("speed override in (0, 1]: every joint stays within override * its maximum speed (1 = 100 % = the limits of the default robot parameters)")
+            .start(d.override_fraction)
+            .max(1.0)
+            .rule(|x| if x > 0.0 { Ok(()) } else { Err("must be in (0, 1]".into()) })
+            .stored(place!(|m: Self| m.settings.override_fraction));
+        t.parameter("trajectory.dwellBefore", VR_DWELL_BEFORE)
+            .unit(u::TIME)
+            .description("rest at the start pose before the motion")
+            .start(d.dwell_before)
+            .min(0.0)
+            .stored(place!(|m: Self| m.settings.dwell_before));
+        t.parameter("trajectory.dwellAfter", VR_DWELL_AFTER)
+            .unit(u::TIME)
+            .description("rest at the stop pose after the motion")
+            .start(d.dwell_after)
+            .min(0.0)
+            .stored(place!(|m: Self| m.settings.dwell_after));
+        t.parameter("control.bandwidth", VR_BANDWIDTH)
+            .unit(u::FREQUENCY)
+            .description("natural frequency f > 0 of the PD feedback, both poles of every axis at w = 2 pi f (critically damped): Kp = w^2, Kd = 2 w in acceleration units")
+            .start(d.bandwidth)
+            .rule(|hz| if hz > 0.0 { Ok(()) } else { Err("must be > 0 Hz".into()) })
+            .stored(place!(|m: Self| m.settings.bandwidth));
+        t.calculated_parameter("trajectory.duration", VR_DURATION)
+            .unit(u::TIME)
+            .description("whole duration of the trajectory: dwell before, motion, dwell after")
+            .computed(|m: &Self| m.duration());
+
+        // Inputs: the robot's measurements.
+        t.input("joint[{i}].angle", VR_JOINT_ANGLE)
+            .axes(6)
+            .unit(u::ANGLE)
+            .description_per_axis(|i| format!("measured angle of J{i}{} (the robot's joint[{i}].angle)", j3_note(i)))
+            .start(0.0)
+            .stored_axis(axis_place!(|m: Self, i| m.angle[i]));
+        t.input("joint[{i}].speed", VR_JOINT_SPEED)
+            .axes(6)
+            .unit(u::ANGULAR_VELOCITY)
+            .description_per_axis(|i| format!("measured speed of J{i}{} (the robot's joint[{i}].speed)", j3_note(i)))
+            .start(0.0)
+            .stored_axis(axis_place!(|m: Self, i| m.speed[i]));
+
+        // Outputs.
         let inputs: Vec<u32> = (1..=N_JOINTS as u32).flat_map(|i| [VR_JOINT_ANGLE + i, VR_JOINT_SPEED + i]).collect();
-        for i in 1..=N_JOINTS as u32 {
-            v.push(real(format!("drive[{i}].torque"), VR_DRIVE_TORQUE + i, Output, Continuous, Some(Initial::Calculated), Some(u::TORQUE),
-                format!("driving torque for motor shaft {i} (the robot's drive[{i}].torque): inverse dynamics at the reference (rotor inertia included) through the gear, plus the friction model at the reference speed, plus PD feedback on the measured angles and speeds"), None));
-            v.last_mut().expect("just pushed").input_dependencies = inputs.clone();
-        }
-        for i in 1..=N_JOINTS as u32 {
-            v.push(real(
-                format!("joint[{i}].angle"),
-                VR_JOINT_ANGLE + i,
-                Input,
-                Continuous,
-                None,
-                Some(u::ANGLE),
-                format!("measured angle of J{i}{} (the robot's joint[{i}].angle)", j3(i)),
-                Some(0.0),
-            ));
-        }
-        for i in 1..=N_JOINTS as u32 {
-            v.push(real(
-                format!("joint[{i}].speed"),
-                VR_JOINT_SPEED + i,
-                Input,
-                Continuous,
-                None,
-                Some(u::ANGULAR_VELOCITY),
-                format!("measured speed of J{i}{} (the robot's joint[{i}].speed)", j3(i)),
-                Some(0.0),
-            ));
-        }
-        for i in 1..=N_JOINTS as u32 {
-            v.push(real(
-                format!("reference[{i}].angle"),
-                VR_REFERENCE_ANGLE + i,
-                Output,
-                Continuous,
-                Some(Initial::Calculated),
-                Some(u::ANGLE),
-                format!("reference angle of J{i}{}", j3(i)),
-                None,
-            ));
-        }
-        for i in 1..=N_JOINTS as u32 {
-            v.push(real(
-                format!("reference[{i}].speed"),
-                VR_REFERENCE_SPEED + i,
-                Output,
-                Continuous,
-                Some(Initial::Calculated),
-                Some(u::ANGULAR_VELOCITY),
-                format!("reference speed of J{i}{}", j3(i)),
-                None,
-            ));
-        }
-        for i in 1..=N_JOINTS as u32 {
-            v.push(real(
-                format!("tracking[{i}].error"),
-                VR_TRACKING_ERROR + i,
-                Output,
-                Continuous,
-                Some(Initial::Calculated),
-                Some(u::ANGLE),
-                format!("tracking error of J{i}: reference[{i}].angle - joint[{i}].angle"),
-                None,
-            ));
-            v.last_mut().expect("just pushed").input_dependencies = vec![VR_JOINT_ANGLE + i];
-        }
-        for (base, what, pose) in [(VR_START, "start", &d.start), (VR_STOP, "stop", &d.stop)] {
-            for i in 1..=N_JOINTS as u32 {
-                v.push(real(
-                    format!("trajectory.{what}[{i}]"),
-                    base + i,
-                    Parameter,
-                    Fixed,
-                    None,
-                    Some(u::ANGLE),
-                    format!("{what} angle of J{i}{} when trajectory.experiment = 0 [default: experiment 1's]", j3(i)),
-                    Some(pose[i as usize - 1]),
-                ));
-            }
-        }
-        let mut o = real("trajectory.override".into(), VR_OVERRIDE, Parameter, Fixed, None, None,
-            "speed override in (0, 1]: every joint stays within override * its maximum speed (1 = 100 % = the limits of the default robot parameters)".into(), Some(d.override_fraction));
-        o.max = Some(1.0);
-        v.push(o);
-        for (vr, name, what, value) in [
-            (VR_DWELL_BEFORE, "trajectory.dwellBefore", "rest at the start pose before the motion", d.dwell_before),
-            (VR_DWELL_AFTER, "trajectory.dwellAfter", "rest at the stop pose after the motion", d.dwell_after),
-        ] {
-            let mut w = real(name.into(), vr, Parameter, Fixed, None, Some(u::TIME), what.into(), Some(value));
-            w.min = Some(0.0);
-            v.push(w);
-        }
-        v.push(real("control.bandwidth".into(), VR_BANDWIDTH, Parameter, Fixed, None, Some(u::FREQUENCY),
-            "natural frequency f > 0 of the PD feedback, both poles of every axis at w = 2 pi f (critically damped): Kp = w^2, Kd = 2 w in acceleration units".into(), Some(d.bandwidth)));
-        v.push(Variable {
-            name: "trajectory.experiment".into(),
-            value_reference: VR_EXPERIMENT,
-            var_type: VarType::Integer,
-            causality: Parameter,
-            variability: Fixed,
-            initial: None,
-            unit: None,
-            description: format!("the paper's motion experiment 1..{EXPERIMENT_COUNT} (its start and stop angles); 0: from trajectory.start[i] to trajectory.stop[i]"),
-            start: Some(Start::Integer(DEFAULT_EXPERIMENT)),
-            input_dependencies: Vec::new(),
-            min: None,
-            max: None,
-        });
-        v.push(real(
-            "trajectory.duration".into(),
-            VR_DURATION,
-            CalculatedParameter,
-            Fixed,
-            Some(Initial::Calculated),
-            Some(u::TIME),
-            "whole duration of the trajectory: dwell before, motion, dwell after".into(),
-            None,
-        ));
-        v
+        t.output("drive[{i}].torque", VR_DRIVE_TORQUE)
+            .axes(6)
+            .unit(u::TORQUE)
+            .description("driving torque for motor shaft {i} (the robot's drive[{i}].torque): inverse dynamics at the reference (rotor inertia included) through the gear, plus the friction model at the reference speed, plus PD feedback on the measured angles and speeds")
+            .depends_on(inputs)
+            .computed_axis(|m: &Self, i| m.outputs.torque[i]);
+        t.output("reference[{i}].angle", VR_REFERENCE_ANGLE)
+            .axes(6)
+            .unit(u::ANGLE)
+            .description_per_axis(|i| format!("reference angle of J{i}{}", j3_note(i)))
+            .computed_axis(|m: &Self, i| m.outputs.reference_angle[i]);
+        t.output("reference[{i}].speed", VR_REFERENCE_SPEED)
+            .axes(6)
+            .unit(u::ANGULAR_VELOCITY)
+            .description_per_axis(|i| format!("reference speed of J{i}{}", j3_note(i)))
+            .computed_axis(|m: &Self, i| m.outputs.reference_speed[i]);
+        t.output("tracking[{i}].error", VR_TRACKING_ERROR)
+            .axes(6)
+            .unit(u::ANGLE)
+            .description("tracking error of J{i}: reference[{i}].angle - joint[{i}].angle")
+            .depends_on_per_axis(|i| vec![VR_JOINT_ANGLE + i])
+            .computed_axis(|m: &Self, i| m.outputs.tracking_error[i]);
+
+        t.internal("startTime", place!(|m: Self| m.start_time));
+        t.internal("time", place!(|m: Self| m.time));
+        t.internal_flag("initialized", place!(|m: Self| m.initialized));
+        t
     }
 
     fn default_experiment() -> (f64, f64, f64) {
@@ -346,109 +326,13 @@ angles and speeds in, driving torque of each motor out.";
         m
     }
 
-    fn get_real(&self, vr: u32) -> Result<f64, ModelError> {
-        let s = &self.settings;
-        let axis = |base| axis_of(vr, base);
-        Ok(match vr {
-            VR_TIME => self.time,
-            VR_OVERRIDE => s.override_fraction,
-            VR_DWELL_BEFORE => s.dwell_before,
-            VR_DWELL_AFTER => s.dwell_after,
-            VR_BANDWIDTH => s.bandwidth,
-            VR_DURATION => self.duration(),
-            _ => {
-                let blocks: [(u32, &Vec6); 8] = [
-                    (VR_JOINT_ANGLE, &self.angle),
-                    (VR_JOINT_SPEED, &self.speed),
-                    (VR_DRIVE_TORQUE, &self.outputs.torque),
-                    (VR_REFERENCE_ANGLE, &self.outputs.reference_angle),
-                    (VR_REFERENCE_SPEED, &self.outputs.reference_speed),
-                    (VR_TRACKING_ERROR, &self.outputs.tracking_error),
-                    (VR_START, &s.start),
-                    (VR_STOP, &s.stop),
-                ];
-                match blocks.iter().find_map(|(base, values)| axis(*base).map(|i| values[i])) {
-                    Some(x) => x,
-                    None => return Err(Self::unknown(vr)),
-                }
-            }
-        })
-    }
-
-    fn set_real(&mut self, vr: u32, value: f64) -> Result<(), ModelError> {
-        if !value.is_finite() {
-            return Err(ModelError(format!(
-                "{} = {value} refused: not finite; the previous value is kept",
-                Self::variable_name(vr)
-            )));
-        }
-        let refuse = |rule: &str| {
-            Err(ModelError(format!(
-                "{} = {value} refused: must be {rule}; the previous value is kept",
-                Self::variable_name(vr)
-            )))
-        };
-        let s = &mut self.settings;
-        match vr {
-            VR_OVERRIDE if !(value > 0.0 && value <= 1.0) => return refuse("in (0, 1]"),
-            VR_OVERRIDE => s.override_fraction = value,
-            VR_DWELL_BEFORE | VR_DWELL_AFTER if value < 0.0 => return refuse(">= 0 s"),
-            VR_DWELL_BEFORE => s.dwell_before = value,
-            VR_DWELL_AFTER => s.dwell_after = value,
-            VR_BANDWIDTH if value <= 0.0 => return refuse("> 0 Hz"),
-            VR_BANDWIDTH => s.bandwidth = value,
-            VR_TIME | VR_DURATION => return Err(ModelError(format!("{} cannot be set", Self::variable_name(vr)))),
-            _ => {
-                if let Some(i) = axis_of(vr, VR_JOINT_ANGLE) {
-                    self.angle[i] = value;
-                } else if let Some(i) = axis_of(vr, VR_JOINT_SPEED) {
-                    self.speed[i] = value;
-                } else if let Some(i) = axis_of(vr, VR_START) {
-                    s.start[i] = value;
-                } else if let Some(i) = axis_of(vr, VR_STOP) {
-                    s.stop[i] = value;
-                } else if Self::variables().iter().any(|v| v.value_reference == vr) {
-                    return Err(ModelError(format!("{} is an output and cannot be set", Self::variable_name(vr))));
-                } else {
-                    return Err(Self::unknown(vr));
-                }
-            }
-        }
-        // After initialization only inputs can be set, and the FMI layer calls
-        // `inputs_changed` once after the whole set; before, every value counts.
-        if !self.initialized {
+    fn values_changed(&mut self) {
+        // After initialization only inputs can be set; before, every value counts.
+        if self.initialized {
+            self.refresh_outputs();
+        } else {
             self.rebuild();
         }
-        Ok(())
-    }
-
-    fn get_integer(&self, vr: u32) -> Result<i32, ModelError> {
-        match vr {
-            VR_EXPERIMENT => Ok(self.settings.experiment),
-            _ => Err(Self::unknown(vr)),
-        }
-    }
-
-    fn set_integer(&mut self, vr: u32, value: i32) -> Result<(), ModelError> {
-        match vr {
-            VR_EXPERIMENT if (0..=EXPERIMENT_COUNT as i32).contains(&value) => {
-                self.settings.experiment = value;
-                self.rebuild();
-                Ok(())
-            }
-            VR_EXPERIMENT => Err(ModelError(format!(
-                "trajectory.experiment = {value} refused: the paper's experiments are 1 to {EXPERIMENT_COUNT}, 0 uses trajectory.start/stop; the previous value is kept"
-            ))),
-            _ => Err(Self::unknown(vr)),
-        }
-    }
-
-    fn get_boolean(&self, vr: u32) -> Result<bool, ModelError> {
-        Err(Self::unknown(vr))
-    }
-
-    fn set_boolean(&mut self, vr: u32, _value: bool) -> Result<(), ModelError> {
-        Err(Self::unknown(vr))
     }
 
     fn set_start_time(&mut self, start_time: f64) {
@@ -465,10 +349,6 @@ angles and speeds in, driving torque of each motor out.";
         Ok(())
     }
 
-    fn inputs_changed(&mut self) {
-        self.refresh_outputs();
-    }
-
     fn do_step(&mut self, time: f64, step: f64) -> StepOutcome {
         self.time = time + step;
         self.refresh_outputs();
@@ -479,77 +359,21 @@ angles and speeds in, driving torque of each motor out.";
         self.time
     }
 
-    fn serialize_state(&self, out: &mut Vec<u8>) {
-        let s = &self.settings;
-        let mut put = |v: f64| out.extend_from_slice(&v.to_le_bytes());
-        put(f64::from(s.experiment));
-        for v in [&s.start, &s.stop] {
-            v.iter().for_each(|x| put(*x));
-        }
-        for x in [s.override_fraction, s.dwell_before, s.dwell_after, s.bandwidth] {
-            put(x);
-        }
-        for v in [&self.angle, &self.speed] {
-            v.iter().for_each(|x| put(*x));
-        }
-        put(self.start_time);
-        put(self.time);
-        put(if self.initialized { 1.0 } else { 0.0 });
-    }
-
-    fn deserialize_state(bytes: &[u8]) -> Result<Self, ModelError> {
-        let expected = 8 * (1 + 4 * N_JOINTS + 4 + 3);
-        if bytes.len() != expected {
-            return Err(ModelError(format!("controller state has {} bytes, expected {expected}", bytes.len())));
-        }
-        let v: Vec<f64> =
-            bytes.chunks_exact(8).map(|c| f64::from_le_bytes(c.try_into().expect("8-byte chunk"))).collect();
-        let six = |k: usize| Vec6::from_fn(|i, _| v[k + i]);
-        let experiment = v[0];
-        let (start, stop) = (six(1), six(7));
-        let (override_fraction, dwell_before, dwell_after, bandwidth) = (v[13], v[14], v[15], v[16]);
-        let (angle, speed) = (six(17), six(23));
-        let (start_time, time, initialized) = (v[29], v[30], v[31] != 0.0);
-        let all = [override_fraction, dwell_before, dwell_after, bandwidth, start_time, time];
-        if !(all
-            .iter()
-            .chain(start.iter())
-            .chain(stop.iter())
-            .chain(angle.iter())
-            .chain(speed.iter())
-            .all(|x| x.is_finite()))
-        {
-            return Err(ModelError("controller state: a parameter, an input or the time is not finite".into()));
-        }
-        if !(0.0..=EXPERIMENT_COUNT as f64).contains(&experiment) || experiment.fract() != 0.0 {
-            return Err(ModelError(format!(
-                "controller state: trajectory.experiment = {experiment} is not 0..{EXPERIMENT_COUNT}"
-            )));
-        }
-        let settings = Settings {
-            experiment: experiment as i32,
-            start,
-            stop,
-            override_fraction,
-            dwell_before,
-            dwell_after,
-            bandwidth,
-        };
-        let controller = match settings.controller() {
+    fn restored(&mut self) -> Result<(), ModelError> {
+        self.controller = match self.settings.controller() {
             Ok(c) => Some(c),
-            Err(e) if initialized => return Err(ModelError(format!("controller state: {e}"))),
+            Err(e) if self.initialized => return Err(ModelError(e)),
             Err(_) => None,
         };
-        let mut m =
-            ControllerFmu { settings, controller, angle, speed, start_time, time, initialized, outputs: Outputs::NAN };
-        m.refresh_outputs();
-        Ok(m)
+        self.refresh_outputs();
+        Ok(())
     }
 }
 
 #[cfg(test)]
 mod tests {
     use super::*;
+    use crate::fmi2::table::Phase::BeforeInitialization as Before;
 
     #[test]
     fn default_experiment_is_experiment_1_with_its_dwells() {
@@ -557,42 +381,50 @@ mod tests {
         assert_eq!((start, step), (0.0, 1e-3));
         assert!((stop - (0.1 + 1.5 + 0.5)).abs() < 1e-12, "{stop}");
         // The DefaultExperiment's stop time is the duration rounded to the microsecond.
-        let duration = ControllerFmu::new().get_real(VR_DURATION).unwrap();
+        let duration: f64 = ControllerFmu::table().get(&ControllerFmu::new(), VR_DURATION, Before).unwrap();
         assert!((duration - stop).abs() <= 5e-7, "{duration} vs {stop}");
         assert_eq!(stop, 2.1);
     }
 
     #[test]
     fn refusals_name_the_variable_and_keep_the_value() {
+        let t = ControllerFmu::table();
         let mut m = ControllerFmu::new();
-        let e = m.set_real(VR_OVERRIDE, 1.5).unwrap_err().0;
+        let e = t.set(&mut m, VR_OVERRIDE, 1.5, Before).unwrap_err();
         assert!(e.contains("trajectory.override = 1.5 refused"), "{e}");
-        assert!(m.set_real(VR_BANDWIDTH, 0.0).unwrap_err().0.contains("control.bandwidth"));
-        assert!(m.set_real(VR_DWELL_AFTER, -1.0).unwrap_err().0.contains("trajectory.dwellAfter"));
-        assert!(m.set_real(VR_JOINT_ANGLE + 1, f64::NAN).unwrap_err().0.contains("joint[1].angle = NaN"));
-        assert!(m.set_real(VR_DRIVE_TORQUE + 1, 1.0).unwrap_err().0.contains("drive[1].torque is an output"));
-        assert!(m.set_integer(VR_EXPERIMENT, 12).unwrap_err().0.contains("trajectory.experiment = 12"));
+        assert!(t.set(&mut m, VR_OVERRIDE, 0.0, Before).unwrap_err().contains("must be in (0, 1]"));
+        assert!(t.set(&mut m, VR_BANDWIDTH, 0.0, Before).unwrap_err().contains("control.bandwidth"));
+        assert!(t.set(&mut m, VR_DWELL_AFTER, -1.0, Before).unwrap_err().contains("trajectory.dwellAfter"));
+        assert!(t.set(&mut m, VR_JOINT_ANGLE + 1, f64::NAN, Before).unwrap_err().contains("joint[1].angle = NaN"));
+        assert!(t.set(&mut m, VR_DRIVE_TORQUE + 1, 1.0, Before).unwrap_err().contains("drive[1].torque is computed"));
+        assert!(t.set(&mut m, VR_EXPERIMENT, 12, Before).unwrap_err().contains("trajectory.experiment = 12"));
         assert_eq!(m, ControllerFmu::new());
         // A stop pose beyond the limits is refused when initialization ends.
-        m.set_integer(VR_EXPERIMENT, 0).unwrap();
-        m.set_real(VR_STOP + 5, 150f64.to_radians()).unwrap();
-        assert!(m.get_real(VR_DURATION).unwrap().is_nan());
+        t.set(&mut m, VR_EXPERIMENT, 0, Before).unwrap();
+        t.set(&mut m, VR_STOP + 5, 150f64.to_radians(), Before).unwrap();
+        m.values_changed();
+        assert!(t.get::<f64>(&m, VR_DURATION, Before).unwrap().is_nan());
         assert!(m.exit_initialization().unwrap_err().0.contains("stop angle of joint 5"));
     }
 
     #[test]
     fn serialized_state_round_trips() {
+        let t = ControllerFmu::table();
         let mut m = ControllerFmu::new();
-        m.set_integer(VR_EXPERIMENT, 3).unwrap();
-        m.set_real(VR_OVERRIDE, 0.5).unwrap();
+        t.set(&mut m, VR_EXPERIMENT, 3, Before).unwrap();
+        t.set(&mut m, VR_OVERRIDE, 0.5, Before).unwrap();
+        m.values_changed();
         m.set_start_time(0.25);
         m.exit_initialization().unwrap();
-        m.set_real(VR_JOINT_ANGLE + 2, 0.1).unwrap();
-        m.inputs_changed();
+        t.set(&mut m, VR_JOINT_ANGLE + 2, 0.1, Before).unwrap();
+        m.values_changed();
         m.do_step(0.25, 0.5);
         let mut bytes = Vec::new();
-        m.serialize_state(&mut bytes);
-        assert_eq!(ControllerFmu::deserialize_state(&bytes).unwrap(), m);
-        assert!(ControllerFmu::deserialize_state(&bytes[1..]).is_err());
+        t.serialize(&m, &mut bytes);
+        let mut restored = ControllerFmu::new();
+        t.deserialize(&bytes, &mut restored).unwrap();
+        restored.restored().unwrap();
+        assert_eq!(restored, m);
+        assert!(t.deserialize(&bytes[1..], &mut ControllerFmu::new()).is_err());
     }
 }

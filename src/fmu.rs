@@ -15,21 +15,21 @@
 //! | 1000 + k | row k of [`parameter_table`] |
 //! | 2000, 2001 | `solver.step`, `hardStops.enabled` |
 
-use std::sync::Arc;
-
+use crate::fmi2::table::{Place, Table};
 use crate::fmi2::{FmuModel, ModelError, StepOutcome};
 use crate::robot::drive::MotorInputs;
 use crate::robot::energy::{kinetic_energy, potential_energy_of};
 use crate::robot::joints::{controller_to_physical, physical_to_controller};
 use crate::robot::kinematics::{link_poses, tcp_pose_of, tcp_velocity_of, wpr_from_rotation};
 use crate::robot::motor::electrics;
-use crate::robot::params::{parameter_table, ParamSpec, RobotParams};
+use crate::robot::params::{parameter_table, RobotParams};
 use crate::robot::system::RobotSystem;
 use crate::robot::{Vec6, N_JOINTS};
 use crate::sim::stability::check_step;
 use crate::sim::{advance, State};
 use crate::units::{self as u, unit_of};
-use crate::variables::{axis_of, real, Causality, Initial, Start, Unit, VarType, Variability, Variable};
+use crate::variables::{Initial, Unit};
+use crate::{axis_place, place};
 
 /// Default internal integration step (s); see the accuracy tests in `tests/dynamics_laws.rs`.
 pub const DEFAULT_SOLVER_STEP: f64 = 1.0e-3;
@@ -166,9 +166,6 @@ impl Outputs {
 /// The Fanuc AM100iB FMU model.
 #[derive(Debug, Clone, PartialEq)]
 pub struct RobotFmu {
-    /// The parameter table, shared between copies (it never changes): value
-    /// reference `1000 + k` is row `k`.
-    table: Arc<[ParamSpec]>,
     /// Parameters as set; copied into `system` at the end of initialization.
     params: RobotParams,
     system: RobotSystem,
@@ -183,16 +180,6 @@ pub struct RobotFmu {
     outputs: Outputs,
 }
 
-/// Which model quantity a value reference is.
-enum Var<'a> {
-    Time,
-    DriveTorque(usize),
-    DriveFriction(usize),
-    Output(u32),
-    Parameter(&'a ParamSpec),
-    SolverStep,
-}
-
 impl RobotFmu {
     fn refresh_outputs(&mut self) {
         if !self.initialized {
@@ -204,68 +191,116 @@ impl RobotFmu {
         }
         self.outputs = Outputs::compute(&self.system, &self.state, &self.inputs);
     }
+}
 
-    fn classify<'a>(vr: u32, table: &'a [ParamSpec]) -> Option<Var<'a>> {
-        if vr == VR_TIME {
-            return Some(Var::Time);
-        }
-        if let Some(i) = axis_of(vr, VR_DRIVE_TORQUE) {
-            return Some(Var::DriveTorque(i));
-        }
-        if let Some(i) = axis_of(vr, VR_DRIVE_FRICTION) {
-            return Some(Var::DriveFriction(i));
-        }
-        if vr == VR_SOLVER_STEP {
-            return Some(Var::SolverStep);
-        }
-        if vr >= VR_PARAMETER {
-            return table.get((vr - VR_PARAMETER) as usize).map(Var::Parameter);
-        }
-        Some(Var::Output(vr))
-    }
-
-    fn output(&self, vr: u32) -> Option<f64> {
-        if !self.initialized {
-            // Start values read back exactly as set (the J3 conversion would round).
-            if let Some(i) = axis_of(vr, VR_JOINT_ANGLE) {
-                return Some(self.start_angle[i]);
-            }
-            if let Some(i) = axis_of(vr, VR_JOINT_SPEED) {
-                return Some(self.start_speed[i]);
-            }
-        }
-        let o = &self.outputs;
-        let blocks: [(u32, &Vec6); 11] = [
-            (VR_JOINT_ANGLE, &o.joint_angle),
-            (VR_JOINT_SPEED, &o.joint_speed),
-            (VR_JOINT_ACCELERATION, &o.joint_acceleration),
-            (VR_JOINT_TORQUE, &o.member_torque),
-            (VR_MOTOR_TORQUE, &o.motor_torque),
-            (VR_MOTOR_ANGLE, &o.motor_angle),
-            (VR_MOTOR_SPEED, &o.motor_speed),
-            (VR_MOTOR_POWER, &o.motor_power),
-            (VR_MOTOR_CURRENT, &o.motor_current),
-            (VR_MOTOR_VOLTAGE, &o.motor_voltage),
-            (VR_MOTOR_ELECTRICAL_POWER, &o.motor_electrical_power),
-        ];
-        for (base, values) in blocks {
-            if let Some(i) = axis_of(vr, base) {
-                return Some(values[i]);
-            }
-        }
-        if (VR_TCP..VR_TCP + 9).contains(&vr) {
-            return Some(o.tcp[(vr - VR_TCP) as usize]);
-        }
-        if (VR_ENERGY..VR_ENERGY + N_ENERGIES as u32).contains(&vr) {
-            return Some(o.energy[(vr - VR_ENERGY) as usize]);
-        }
-        None
-    }
-
-    fn unknown(vr: u32) -> ModelError {
-        ModelError(format!("unknown value reference {vr}"))
+/// " (...)" on J3, whose controller angle is not its physical axis angle.
+fn j3_note(i: u32) -> &'static str {
+    if i == 3 {
+        " (controller convention: forearm relative to the horizontal; physical J3 axis = J2 + J3)"
+    } else {
+        ""
     }
 }
+
+/// A block of six computed outputs of `Outputs`.
+struct OutputBlock {
+    vr: u32,
+    name: &'static str,
+    unit: Unit,
+    /// `{i}` is the axis, `{c}` the J3 note.
+    description: &'static str,
+    value: fn(&Outputs) -> &Vec6,
+    feedthrough: Feedthrough,
+}
+
+/// Which inputs an output depends on directly.
+#[derive(Clone, Copy, PartialEq)]
+enum Feedthrough {
+    /// State only.
+    None,
+    /// Its own axis's driving torque (motor power and electrics: the speed is state).
+    OwnTorque,
+    /// Every input (through the accelerations).
+    AllInputs,
+}
+
+const OUTPUT_BLOCKS: [OutputBlock; 9] = [
+    OutputBlock {
+        vr: VR_JOINT_ACCELERATION,
+        name: "joint[{i}].acceleration",
+        unit: u::ANGULAR_ACCELERATION,
+        description: "acceleration of J{i}{c}",
+        value: |o| &o.joint_acceleration,
+        feedthrough: Feedthrough::AllInputs,
+    },
+    OutputBlock {
+        vr: VR_JOINT_TORQUE,
+        name: "joint[{i}].torque",
+        unit: u::TORQUE,
+        description: "loading torque of member {i}: torque the drive transmits to the arm through physical axis {i} (J3: forearm relative to upper arm), i.e. the arm's inverse dynamics for the actual motion minus any hard-stop torque",
+        value: |o| &o.member_torque,
+        feedthrough: Feedthrough::AllInputs,
+    },
+    OutputBlock {
+        vr: VR_MOTOR_TORQUE,
+        name: "motor[{i}].torque",
+        unit: u::TORQUE,
+        description: "loading torque of motor shaft {i}: joint[{i}].torque / drive[{i}].ratio",
+        value: |o| &o.motor_torque,
+        feedthrough: Feedthrough::AllInputs,
+    },
+    OutputBlock {
+        vr: VR_MOTOR_ANGLE,
+        name: "motor[{i}].angle",
+        unit: u::ANGLE,
+        description: "angle of motor shaft {i}: drive[{i}].ratio times physical joint angle {i}",
+        value: |o| &o.motor_angle,
+        feedthrough: Feedthrough::None,
+    },
+    OutputBlock {
+        vr: VR_MOTOR_SPEED,
+        name: "motor[{i}].speed",
+        unit: u::ANGULAR_VELOCITY,
+        description: "speed of motor shaft {i}: drive[{i}].ratio times physical joint speed {i} (motor 3: J2 + J3 speed)",
+        value: |o| &o.motor_speed,
+        feedthrough: Feedthrough::None,
+    },
+    OutputBlock {
+        vr: VR_MOTOR_POWER,
+        name: "motor[{i}].power",
+        unit: u::POWER,
+        description: "mechanical power of motor {i}: drive[{i}].torque times motor[{i}].speed",
+        value: |o| &o.motor_power,
+        feedthrough: Feedthrough::OwnTorque,
+    },
+    OutputBlock {
+        vr: VR_MOTOR_CURRENT,
+        name: "motor[{i}].current",
+        unit: u::CURRENT,
+        description: "current of motor {i} (equivalent DC motor): drive[{i}].torque / motor[{i}].torqueConstant",
+        value: |o| &o.motor_current,
+        feedthrough: Feedthrough::OwnTorque,
+    },
+    OutputBlock {
+        vr: VR_MOTOR_VOLTAGE,
+        name: "motor[{i}].voltage",
+        unit: u::VOLTAGE,
+        description: "terminal voltage of motor {i} (equivalent DC motor, no inductance): motor[{i}].resistance * motor[{i}].current + motor[{i}].backEmfConstant * motor[{i}].speed",
+        value: |o| &o.motor_voltage,
+        feedthrough: Feedthrough::OwnTorque,
+    },
+    OutputBlock {
+        vr: VR_MOTOR_ELECTRICAL_POWER,
+        name: "motor[{i}].electricalPower",
+        unit: u::POWER,
+        description: "electrical power drawn by motor {i}: motor[{i}].voltage * motor[{i}].current (copper loss plus mechanical power when Ke = Kt)",
+        value: |o| &o.motor_electrical_power,
+        feedthrough: Feedthrough::OwnTorque,
+    },
+];
+
+/// The nine TCP outputs of `Outputs::tcp`, in order.
+const TCP_UNITS: [Unit; 3] = [u::LENGTH, u::ANGLE, u::VELOCITY];
 
 impl FmuModel for RobotFmu {
     const MODEL_IDENTIFIER: &'static str = "FanucAM100iB";
@@ -274,152 +309,115 @@ impl FmuModel for RobotFmu {
 with gear, rotor inertia and friction per axis; driving and friction torques on the motor shafts in; joint and motor \
 kinematics, member and motor loading torques, motor currents, voltages and electrical power (equivalent DC \
 motors), TCP pose and energies out.";
+    const VERSION: &'static str = env!("CARGO_PKG_VERSION");
     const STATE_FORMAT_VERSION: u32 = 2;
 
-    fn variables() -> Vec<Variable> {
-        use Causality::*;
-        use Variability::*;
+    fn table() -> Table<Self> {
+        let mut t = Table::new();
         let defaults = RobotParams::default();
-        let mut v = vec![real(
-            "time".into(),
-            VR_TIME,
-            Independent,
-            Continuous,
-            None,
-            Some(u::TIME),
-            "simulation time".into(),
-            None,
-        )];
-        let inputs: Vec<u32> =
-            (1..=N_JOINTS as u32).flat_map(|i| [VR_DRIVE_TORQUE + i, VR_DRIVE_FRICTION + i]).collect();
-        for i in 1..=N_JOINTS as u32 {
-            v.push(real(
-                format!("drive[{i}].torque"),
-                VR_DRIVE_TORQUE + i,
-                Input,
-                Continuous,
-                None,
-                Some(u::TORQUE),
-                format!("driving torque on motor shaft {i}"),
-                Some(0.0),
-            ));
+        t.independent("time", VR_TIME).unit(u::TIME).description("simulation time").computed(|m: &Self| m.time);
+
+        // Parameters first: the FMU state holds them in this order.
+        for (k, spec) in parameter_table().into_iter().enumerate() {
+            let id = spec.id;
+            t.parameter(&spec.name, VR_PARAMETER + k as u32)
+                .unit_opt(unit_of(spec.quantity))
+                .description(format!("{} [default: {}]", spec.description, spec.source))
+                .start(defaults.get(id))
+                .min_opt(spec.min)
+                .stored(Place::new(move |m: &Self| m.params.get(id), move |m: &mut Self| m.params.value_mut(id)));
         }
-        for i in 1..=N_JOINTS as u32 {
-            v.push(real(format!("drive[{i}].friction"), VR_DRIVE_FRICTION + i, Input, Continuous, None, Some(u::TORQUE), format!("friction torque on motor shaft {i}, added algebraically to the driving torque (give it the sign that opposes the motion)"), Some(0.0)));
-        }
-        let j3 = |i: u32| {
-            if i == 3 {
-                " (controller convention: forearm relative to the horizontal; physical J3 axis = J2 + J3)"
-            } else {
-                ""
-            }
-        };
-        type Block = (u32, &'static str, Unit, &'static str, bool);
-        let blocks: [Block; 11] = [
-            (VR_JOINT_ANGLE, "joint[{i}].angle", u::ANGLE, "angle of J{i}{c}; its start value is the initial angle", false),
-            (VR_JOINT_SPEED, "joint[{i}].speed", u::ANGULAR_VELOCITY, "speed of J{i}{c}; its start value is the initial speed", false),
-            (VR_JOINT_ACCELERATION, "joint[{i}].acceleration", u::ANGULAR_ACCELERATION, "acceleration of J{i}{c}", true),
-            (VR_JOINT_TORQUE, "joint[{i}].torque", u::TORQUE, "loading torque of member {i}: torque the drive transmits to the arm through physical axis {i} (J3: forearm relative to upper arm), i.e. the arm's inverse dynamics for the actual motion minus any hard-stop torque", true),
-            (VR_MOTOR_TORQUE, "motor[{i}].torque", u::TORQUE, "loading torque of motor shaft {i}: joint[{i}].torque / drive[{i}].ratio", true),
-            (VR_MOTOR_ANGLE, "motor[{i}].angle", u::ANGLE, "angle of motor shaft {i}: drive[{i}].ratio times physical joint angle {i}", false),
-            (VR_MOTOR_SPEED, "motor[{i}].speed", u::ANGULAR_VELOCITY, "speed of motor shaft {i}: drive[{i}].ratio times physical joint speed {i} (motor 3: J2 + J3 speed)", false),
-            (VR_MOTOR_POWER, "motor[{i}].power", u::POWER, "mechanical power of motor {i}: drive[{i}].torque times motor[{i}].speed", true),
-            (VR_MOTOR_CURRENT, "motor[{i}].current", u::CURRENT, "current of motor {i} (equivalent DC motor): drive[{i}].torque / motor[{i}].torqueConstant", true),
-            (VR_MOTOR_VOLTAGE, "motor[{i}].voltage", u::VOLTAGE, "terminal voltage of motor {i} (equivalent DC motor, no inductance): motor[{i}].resistance * motor[{i}].current + motor[{i}].backEmfConstant * motor[{i}].speed", true),
-            (VR_MOTOR_ELECTRICAL_POWER, "motor[{i}].electricalPower", u::POWER, "electrical power drawn by motor {i}: motor[{i}].voltage * motor[{i}].current (copper loss plus mechanical power when Ke = Kt)", true),
-        ];
-        for (base, name, unit, desc, feedthrough) in blocks {
-            for i in 1..=N_JOINTS as u32 {
-                let exact_start = base == VR_JOINT_ANGLE || base == VR_JOINT_SPEED;
-                let mut var = real(
-                    name.replace("{i}", &i.to_string()),
-                    base + i,
-                    Output,
-                    Continuous,
-                    Some(if exact_start { Initial::Exact } else { Initial::Calculated }),
-                    Some(unit),
-                    desc.replace("{i}", &i.to_string()).replace("{c}", j3(i)),
-                    exact_start.then_some(0.0),
-                );
-                if feedthrough {
-                    // Motor power and electrics depend on their own driving torque only (the speed is state).
-                    let own_torque = matches!(
-                        base,
-                        VR_MOTOR_POWER | VR_MOTOR_CURRENT | VR_MOTOR_VOLTAGE | VR_MOTOR_ELECTRICAL_POWER
-                    );
-                    var.input_dependencies = if own_torque { vec![VR_DRIVE_TORQUE + i] } else { inputs.clone() };
-                }
-                v.push(var);
-            }
-        }
-        for (k, (name, desc)) in TCP_NAMES.iter().enumerate() {
-            let unit = [u::LENGTH, u::ANGLE, u::VELOCITY][k / 3];
-            v.push(real(
-                name.to_string(),
-                VR_TCP + k as u32,
-                Output,
-                Continuous,
-                Some(Initial::Calculated),
-                Some(unit),
-                desc.to_string(),
-                None,
-            ));
-        }
-        for (k, (name, desc)) in ENERGY_NAMES.iter().enumerate() {
-            v.push(real(
-                name.to_string(),
-                VR_ENERGY + k as u32,
-                Output,
-                Continuous,
-                Some(Initial::Calculated),
-                Some(u::ENERGY),
-                desc.to_string(),
-                None,
-            ));
-        }
-        for (k, spec) in parameter_table().iter().enumerate() {
-            let mut var = real(
-                spec.name.clone(),
-                VR_PARAMETER + k as u32,
-                Parameter,
-                Fixed,
-                None,
-                unit_of(spec.quantity),
-                format!("{} [default: {}]", spec.description, spec.source),
-                Some(defaults.get(spec.id)),
+        t.parameter("hardStops.enabled", VR_HARD_STOPS)
+            .description("hard stops (stiff spring-dampers) past the joint limits on or off")
+            .start(true)
+            .stored(place!(|m: Self| m.params.hard_stops));
+        t.parameter("solver.step", VR_SOLVER_STEP)
+            .unit(u::TIME)
+            .description(
+                "internal RK4 step; each communication step ends exactly on its end time with a shorter last substep",
+            )
+            .start(DEFAULT_SOLVER_STEP)
+            .min(MIN_SOLVER_STEP)
+            .max(MAX_SOLVER_STEP)
+            .stored(place!(|m: Self| m.solver_step));
+
+        // Outputs whose start values are the initial state.
+        t.output("joint[{i}].angle", VR_JOINT_ANGLE)
+            .axes(6)
+            .initial(Initial::Exact)
+            .unit(u::ANGLE)
+            .description_per_axis(|i| format!("angle of J{i}{}; its start value is the initial angle", j3_note(i)))
+            .start(0.0)
+            .computed_axis_with_start(
+                |m: &Self, i| m.outputs.joint_angle[i],
+                axis_place!(|m: Self, i| m.start_angle[i]),
             );
-            var.min = spec.min;
-            v.push(var);
+        t.output("joint[{i}].speed", VR_JOINT_SPEED)
+            .axes(6)
+            .initial(Initial::Exact)
+            .unit(u::ANGULAR_VELOCITY)
+            .description_per_axis(|i| format!("speed of J{i}{}; its start value is the initial speed", j3_note(i)))
+            .start(0.0)
+            .computed_axis_with_start(
+                |m: &Self, i| m.outputs.joint_speed[i],
+                axis_place!(|m: Self, i| m.start_speed[i]),
+            );
+
+        // Inputs.
+        t.input("drive[{i}].torque", VR_DRIVE_TORQUE)
+            .axes(6)
+            .unit(u::TORQUE)
+            .description("driving torque on motor shaft {i}")
+            .start(0.0)
+            .stored_axis(axis_place!(|m: Self, i| m.inputs.drive_torque[i]));
+        t.input("drive[{i}].friction", VR_DRIVE_FRICTION)
+            .axes(6)
+            .unit(u::TORQUE)
+            .description("friction torque on motor shaft {i}, added algebraically to the driving torque (give it the sign that opposes the motion)")
+            .start(0.0)
+            .stored_axis(axis_place!(|m: Self, i| m.inputs.friction_torque[i]));
+
+        // Computed outputs.
+        let all_inputs: Vec<u32> =
+            (1..=N_JOINTS as u32).flat_map(|i| [VR_DRIVE_TORQUE + i, VR_DRIVE_FRICTION + i]).collect();
+        for block in OUTPUT_BLOCKS {
+            let description = block.description;
+            let b =
+                t.output(block.name, block.vr).axes(6).unit(block.unit).description_per_axis(move |i| {
+                    description.replace("{i}", &i.to_string()).replace("{c}", j3_note(i))
+                });
+            let b = match block.feedthrough {
+                Feedthrough::None => b,
+                Feedthrough::OwnTorque => b.depends_on_per_axis(|i| vec![VR_DRIVE_TORQUE + i]),
+                Feedthrough::AllInputs => b.depends_on(all_inputs.clone()),
+            };
+            let value = block.value;
+            b.computed_axis(move |m: &Self, i| value(&m.outputs)[i]);
         }
-        let mut step = real(
-            "solver.step".into(),
-            VR_SOLVER_STEP,
-            Parameter,
-            Fixed,
-            None,
-            Some(u::TIME),
-            "internal RK4 step; each communication step ends exactly on its end time with a shorter last substep"
-                .into(),
-            Some(DEFAULT_SOLVER_STEP),
-        );
-        step.min = Some(MIN_SOLVER_STEP);
-        step.max = Some(MAX_SOLVER_STEP);
-        v.push(step);
-        v.push(Variable {
-            name: "hardStops.enabled".into(),
-            value_reference: VR_HARD_STOPS,
-            var_type: VarType::Boolean,
-            causality: Parameter,
-            variability: Fixed,
-            initial: None,
-            unit: None,
-            description: "hard stops (stiff spring-dampers) past the joint limits on or off".into(),
-            start: Some(Start::Boolean(true)),
-            input_dependencies: Vec::new(),
-            min: None,
-            max: None,
-        });
-        v
+        for (k, (name, description)) in TCP_NAMES.iter().enumerate() {
+            t.output(name, VR_TCP + k as u32)
+                .unit(TCP_UNITS[k / 3])
+                .description(*description)
+                .computed(move |m: &Self| m.outputs.tcp[k]);
+        }
+        for (k, (name, description)) in ENERGY_NAMES.iter().enumerate() {
+            t.output(name, VR_ENERGY + k as u32)
+                .unit(u::ENERGY)
+                .description(*description)
+                .computed(move |m: &Self| m.outputs.energy[k]);
+        }
+
+        // The integrated state, in FMU-state order after the variables.
+        t.internal_axes("theta", axis_place!(|m: Self, i| m.state.theta[i]));
+        t.internal_axes("thetaDot", axis_place!(|m: Self, i| m.state.theta_dot[i]));
+        t.internal("driveWork", place!(|m: Self| m.state.drive_work));
+        t.internal("frictionLoss", place!(|m: Self| m.state.friction_loss));
+        t.internal("stopWork", place!(|m: Self| m.state.stop_work));
+        t.internal("electricalEnergy", place!(|m: Self| m.state.electrical_energy));
+        t.internal("copperLoss", place!(|m: Self| m.state.copper_loss));
+        t.internal("time", place!(|m: Self| m.time));
+        t.internal_flag("initialized", place!(|m: Self| m.initialized));
+        t
     }
 
     fn default_experiment() -> (f64, f64, f64) {
@@ -429,7 +427,6 @@ motors), TCP pose and energies out.";
     fn new() -> Self {
         let params = RobotParams::default();
         let mut m = RobotFmu {
-            table: parameter_table().into(),
             system: RobotSystem::new(params.clone()),
             params,
             solver_step: DEFAULT_SOLVER_STEP,
@@ -445,92 +442,8 @@ motors), TCP pose and energies out.";
         m
     }
 
-    fn get_real(&self, vr: u32) -> Result<f64, ModelError> {
-        match vr {
-            VR_TIME => Ok(self.time),
-            VR_SOLVER_STEP => Ok(self.solver_step),
-            _ if (VR_PARAMETER..VR_SOLVER_STEP).contains(&vr) => {
-                let spec = self.table.get((vr - VR_PARAMETER) as usize).ok_or_else(|| Self::unknown(vr))?;
-                Ok(self.params.get(spec.id))
-            }
-            _ => {
-                if let Some(i) = axis_of(vr, VR_DRIVE_TORQUE) {
-                    return Ok(self.inputs.drive_torque[i]);
-                }
-                if let Some(i) = axis_of(vr, VR_DRIVE_FRICTION) {
-                    return Ok(self.inputs.friction_torque[i]);
-                }
-                self.output(vr).ok_or_else(|| Self::unknown(vr))
-            }
-        }
-    }
-
-    fn set_real(&mut self, vr: u32, value: f64) -> Result<(), ModelError> {
-        let table = Arc::clone(&self.table);
-        let var = Self::classify(vr, &table).ok_or_else(|| Self::unknown(vr))?;
-        if !value.is_finite() {
-            return Err(ModelError(format!(
-                "{} = {value} refused: not finite; the previous value is kept",
-                Self::variable_name(vr)
-            )));
-        }
-        match var {
-            Var::Time => return Err(ModelError("time cannot be set".into())),
-            Var::DriveTorque(i) => self.inputs.drive_torque[i] = value,
-            Var::DriveFriction(i) => self.inputs.friction_torque[i] = value,
-            Var::SolverStep => {
-                if !(MIN_SOLVER_STEP..=MAX_SOLVER_STEP).contains(&value) {
-                    return Err(ModelError(format!(
-                        "solver.step = {value} s refused: must be in [{MIN_SOLVER_STEP}, {MAX_SOLVER_STEP}] s; the previous value is kept"
-                    )));
-                }
-                self.solver_step = value;
-            }
-            Var::Parameter(spec) => {
-                self.params.set(spec, value).map_err(|e| ModelError(format!("{e}; the previous value is kept")))?
-            }
-            Var::Output(vr) => {
-                if let Some(i) = axis_of(vr, VR_JOINT_ANGLE) {
-                    self.start_angle[i] = value;
-                } else if let Some(i) = axis_of(vr, VR_JOINT_SPEED) {
-                    self.start_speed[i] = value;
-                } else {
-                    return Err(ModelError(format!("{} is an output and cannot be set", Self::variable_name(vr))));
-                }
-            }
-        }
-        // After initialization only inputs can be set, and the FMI layer calls
-        // `inputs_changed` once after the whole set; before, every start value counts.
-        if !self.initialized {
-            self.refresh_outputs();
-        }
-        Ok(())
-    }
-
-    fn get_integer(&self, vr: u32) -> Result<i32, ModelError> {
-        Err(Self::unknown(vr))
-    }
-
-    fn set_integer(&mut self, vr: u32, _value: i32) -> Result<(), ModelError> {
-        Err(Self::unknown(vr))
-    }
-
-    fn get_boolean(&self, vr: u32) -> Result<bool, ModelError> {
-        match vr {
-            VR_HARD_STOPS => Ok(self.params.hard_stops),
-            _ => Err(Self::unknown(vr)),
-        }
-    }
-
-    fn set_boolean(&mut self, vr: u32, value: bool) -> Result<(), ModelError> {
-        match vr {
-            VR_HARD_STOPS => {
-                self.params.hard_stops = value;
-                self.refresh_outputs();
-                Ok(())
-            }
-            _ => Err(Self::unknown(vr)),
-        }
+    fn values_changed(&mut self) {
+        self.refresh_outputs();
     }
 
     fn set_start_time(&mut self, start_time: f64) {
@@ -549,10 +462,6 @@ motors), TCP pose and energies out.";
         check_step(&self.system, &self.start_angle, self.solver_step).map_err(ModelError)?;
         self.initialized = true;
         Ok(())
-    }
-
-    fn inputs_changed(&mut self) {
-        self.refresh_outputs();
     }
 
     fn do_step(&mut self, time: f64, step: f64) -> StepOutcome {
@@ -575,85 +484,12 @@ motors), TCP pose and energies out.";
         self.time
     }
 
-    fn serialize_state(&self, out: &mut Vec<u8>) {
-        let mut put = |v: f64| out.extend_from_slice(&v.to_le_bytes());
-        for spec in self.table.iter() {
-            put(self.params.get(spec.id));
+    fn restored(&mut self) -> Result<(), ModelError> {
+        if self.initialized {
+            self.params.validate().map_err(ModelError)?;
         }
-        put(if self.params.hard_stops { 1.0 } else { 0.0 });
-        put(self.solver_step);
-        for v in [
-            &self.start_angle,
-            &self.start_speed,
-            &self.inputs.drive_torque,
-            &self.inputs.friction_torque,
-            &self.state.theta,
-            &self.state.theta_dot,
-        ] {
-            v.iter().for_each(|x| put(*x));
-        }
-        put(self.state.drive_work);
-        put(self.state.friction_loss);
-        put(self.state.stop_work);
-        put(self.state.electrical_energy);
-        put(self.state.copper_loss);
-        put(self.time);
-        put(if self.initialized { 1.0 } else { 0.0 });
-    }
-
-    fn deserialize_state(bytes: &[u8]) -> Result<Self, ModelError> {
-        let table: Arc<[ParamSpec]> = parameter_table().into();
-        let expected = 8 * (table.len() + 2 + 6 * N_JOINTS + 7);
-        if bytes.len() != expected {
-            return Err(ModelError(format!("robot state has {} bytes, expected {expected}", bytes.len())));
-        }
-        let mut values = bytes.chunks_exact(8).map(|c| f64::from_le_bytes(c.try_into().expect("8-byte chunk")));
-        let mut next = || values.next().expect("length checked");
-        let mut params = RobotParams::default();
-        for spec in table.iter() {
-            params.set(spec, next()).map_err(|e| ModelError(format!("robot state: {e}")))?;
-        }
-        params.hard_stops = next() != 0.0;
-        let solver_step = next();
-        if !(MIN_SOLVER_STEP..=MAX_SOLVER_STEP).contains(&solver_step) {
-            return Err(ModelError(format!(
-                "robot state: solver.step = {solver_step} s is outside [{MIN_SOLVER_STEP}, {MAX_SOLVER_STEP}] s"
-            )));
-        }
-        let mut six = || Vec6::from_fn(|_, _| next());
-        let (start_angle, start_speed, drive_torque, friction_torque, theta, theta_dot) =
-            (six(), six(), six(), six(), six(), six());
-        let state = State {
-            theta,
-            theta_dot,
-            drive_work: next(),
-            friction_loss: next(),
-            stop_work: next(),
-            electrical_energy: next(),
-            copper_loss: next(),
-        };
-        let time = next();
-        let initialized = next() != 0.0;
-        if !state.is_finite() || !time.is_finite() {
-            return Err(ModelError("robot state: the joint state, an energy or the time is not finite".into()));
-        }
-        if initialized {
-            params.validate().map_err(|e| ModelError(format!("robot state: {e}")))?;
-        }
-        let mut m = RobotFmu {
-            table,
-            system: RobotSystem::new(params.clone()),
-            params,
-            solver_step,
-            start_angle,
-            start_speed,
-            inputs: MotorInputs { drive_torque, friction_torque },
-            state,
-            time,
-            initialized,
-            outputs: Outputs::NAN,
-        };
-        m.refresh_outputs();
-        Ok(m)
+        self.system = RobotSystem::new(self.params.clone());
+        self.refresh_outputs();
+        Ok(())
     }
 }

@@ -630,6 +630,7 @@ struct UnknownXml {
 /// the packager without the robot.
 #[doc(hidden)]
 pub mod testing {
+    use crate::fmi2::table::Table;
     use crate::fmi2::{FmuModel, ModelError, StepOutcome};
     use crate::variables::*;
 
@@ -717,7 +718,12 @@ pub mod testing {
         const MODEL_IDENTIFIER: &'static str = "Dummy";
         const MODEL_NAME: &'static str = "Dummy <model> & \"friends\"";
         const DESCRIPTION: &'static str = "A dummy model for the modelDescription tests";
+        const VERSION: &'static str = "0.1.0";
         const STATE_FORMAT_VERSION: u32 = 1;
+        /// Metadata only: these tests render and check tables, they never get or set.
+        fn table() -> Table<Self> {
+            Table::new()
+        }
         fn variables() -> Vec<Variable> {
             let mut t = dummy_table();
             t.sort_by_key(|v| v.value_reference);
@@ -729,24 +735,6 @@ pub mod testing {
         fn new() -> Self {
             Dummy
         }
-        fn get_real(&self, _: u32) -> Result<f64, ModelError> {
-            Ok(0.0)
-        }
-        fn set_real(&mut self, _: u32, _: f64) -> Result<(), ModelError> {
-            Ok(())
-        }
-        fn get_integer(&self, _: u32) -> Result<i32, ModelError> {
-            Ok(0)
-        }
-        fn set_integer(&mut self, _: u32, _: i32) -> Result<(), ModelError> {
-            Ok(())
-        }
-        fn get_boolean(&self, _: u32) -> Result<bool, ModelError> {
-            Ok(false)
-        }
-        fn set_boolean(&mut self, _: u32, _: bool) -> Result<(), ModelError> {
-            Ok(())
-        }
         fn set_start_time(&mut self, _: f64) {}
         fn exit_initialization(&mut self) -> Result<(), ModelError> {
             Ok(())
@@ -757,9 +745,8 @@ pub mod testing {
         fn time(&self) -> f64 {
             0.0
         }
-        fn serialize_state(&self, _: &mut Vec<u8>) {}
-        fn deserialize_state(_: &[u8]) -> Result<Self, ModelError> {
-            Ok(Dummy)
+        fn restored(&mut self) -> Result<(), ModelError> {
+            Ok(())
         }
     }
 }

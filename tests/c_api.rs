@@ -22,8 +22,10 @@ use std::ptr::{null, null_mut};
 use fanuc_am100ib::fmi2::api;
 use fanuc_am100ib::fmi2::guid::guid_from_parts;
 use fanuc_am100ib::fmi2::state_machine::State;
+use fanuc_am100ib::fmi2::table::Table;
 use fanuc_am100ib::fmi2::types::*;
 use fanuc_am100ib::fmi2::{guid, FmuModel, ModelError, StepOutcome, LOG_CATEGORIES};
+use fanuc_am100ib::place;
 use fanuc_am100ib::variables::*;
 use fmi2Status::*;
 
@@ -65,54 +67,58 @@ impl Dummy {
     }
 }
 
-fn var(
-    name: &str,
-    vr: u32,
-    var_type: VarType,
-    causality: Causality,
-    variability: Variability,
-    initial: Option<Initial>,
-    start: Option<Start>,
-) -> Variable {
-    Variable {
-        name: name.into(),
-        value_reference: vr,
-        var_type,
-        causality,
-        variability,
-        initial,
-        unit: None,
-        description: format!("{name} of the dummy"),
-        start,
-        input_dependencies: vec![],
-        min: None,
-        max: None,
-    }
-}
-
 impl FmuModel for Dummy {
     const MODEL_IDENTIFIER: &'static str = "dummy";
     const MODEL_NAME: &'static str = "Dummy mass-spring";
     const DESCRIPTION: &'static str = "test model";
+    const VERSION: &'static str = "0.1.0";
     const STATE_FORMAT_VERSION: u32 = 3;
 
-    fn variables() -> Vec<Variable> {
-        use Causality::*;
-        use VarType::*;
-        use Variability::*;
-        let mut a = var("a", A, Real, Output, Continuous, Some(Initial::Calculated), None);
-        a.input_dependencies = vec![F];
-        vec![
-            var("x", X, Real, Output, Continuous, Some(Initial::Exact), Some(Start::Real(0.1))),
-            var("v", V, Real, Local, Continuous, Some(Initial::Calculated), None),
-            var("F", F, Real, Input, Continuous, None, Some(Start::Real(0.0))),
-            var("k", K, Real, Parameter, Fixed, Some(Initial::Exact), Some(Start::Real(10.0))),
-            var("m", M, Real, Parameter, Tunable, Some(Initial::Exact), Some(Start::Real(1.0))),
-            var("damped", DAMPED, Boolean, Parameter, Fixed, Some(Initial::Exact), Some(Start::Boolean(false))),
-            var("nsub", NSUB, Integer, Parameter, Fixed, Some(Initial::Exact), Some(Start::Integer(10))),
-            a,
-            var("steps", STEPS, Integer, Output, Discrete, Some(Initial::Calculated), None),
-        ]
+    fn table() -> Table<Self> {
+        let mut t = Table::new();
+        t.parameter("k", K)
+            .initial(Initial::Exact)
+            .description("k of the dummy")
+            .start(10.0)
+            .min(0.0)
+            .stored(place!(|d: Self| d.k));
+        t.parameter("m", M)
+            .variability(Variability::Tunable)
+            .initial(Initial::Exact)
+            .description("m of the dummy")
+            .start(1.0)
+            .rule(|m| if m > 0.0 { Ok(()) } else { Err("must be > 0".into()) })
+            .stored(place!(|d: Self| d.m));
+        t.parameter("damped", DAMPED)
+            .initial(Initial::Exact)
+            .description("damped of the dummy")
+            .start(false)
+            .stored(place!(|d: Self| d.damped));
+        t.parameter("nsub", NSUB)
+            .initial(Initial::Exact)
+            .description("nsub of the dummy")
+            .start(10)
+            .integer_rule(|n| if n >= 1 { Ok(()) } else { Err("must be >= 1".into()) })
+            .stored(place!(|d: Self| d.nsub));
+        t.output("x", X)
+            .initial(Initial::Exact)
+            .description("x of the dummy")
+            .start(0.1)
+            .computed_with_start(|d: &Self| d.x, place!(|d: Self| d.x));
+        t.input("F", F).description("F of the dummy").start(0.0).stored(place!(|d: Self| d.f));
+        t.declare("v", V, Causality::Local, Variability::Continuous)
+            .initial(Initial::Calculated)
+            .description("v of the dummy")
+            .computed(|d: &Self| d.v);
+        t.output("a", A).description("a of the dummy").depends_on(vec![F]).computed(|d: &Self| d.a);
+        t.output("steps", STEPS)
+            .variability(Variability::Discrete)
+            .description("steps of the dummy")
+            .computed(|d: &Self| d.steps);
+        t.internal("t", place!(|d: Self| d.t));
+        t.internal("v", place!(|d: Self| d.v));
+        t.internal_integer("steps", place!(|d: Self| d.steps));
+        t
     }
 
     fn default_experiment() -> (f64, f64, f64) {
@@ -126,67 +132,8 @@ impl FmuModel for Dummy {
         d
     }
 
-    fn get_real(&self, vr: u32) -> Result<f64, ModelError> {
-        Ok(match vr {
-            X => self.x,
-            V => self.v,
-            F => self.f,
-            K => self.k,
-            M => self.m,
-            A => self.a,
-            _ => return Err(ModelError(format!("no Real {vr}"))),
-        })
-    }
-
-    fn set_real(&mut self, vr: u32, value: f64) -> Result<(), ModelError> {
-        if !value.is_finite() {
-            return Err(ModelError(format!("value {value} for vr {vr} is not finite")));
-        }
-        match vr {
-            X => self.x = value,
-            F => self.f = value,
-            K if value >= 0.0 => self.k = value,
-            K => return Err(ModelError(format!("k = {value} must be >= 0"))),
-            M if value > 0.0 => self.m = value,
-            M => return Err(ModelError(format!("m = {value} must be > 0"))),
-            _ => return Err(ModelError(format!("Real {vr} cannot be set"))),
-        }
-        Ok(())
-    }
-
-    fn get_integer(&self, vr: u32) -> Result<i32, ModelError> {
-        match vr {
-            NSUB => Ok(self.nsub),
-            STEPS => Ok(self.steps),
-            _ => Err(ModelError(format!("no Integer {vr}"))),
-        }
-    }
-
-    fn set_integer(&mut self, vr: u32, value: i32) -> Result<(), ModelError> {
-        match vr {
-            NSUB if value >= 1 => {
-                self.nsub = value;
-                Ok(())
-            }
-            _ => Err(ModelError(format!("nsub = {value} must be >= 1"))),
-        }
-    }
-
-    fn get_boolean(&self, vr: u32) -> Result<bool, ModelError> {
-        match vr {
-            DAMPED => Ok(self.damped),
-            _ => Err(ModelError(format!("no Boolean {vr}"))),
-        }
-    }
-
-    fn set_boolean(&mut self, vr: u32, value: bool) -> Result<(), ModelError> {
-        match vr {
-            DAMPED => {
-                self.damped = value;
-                Ok(())
-            }
-            _ => Err(ModelError(format!("no Boolean {vr}"))),
-        }
+    fn values_changed(&mut self) {
+        self.a = self.accel(self.x, self.v);
     }
 
     fn set_start_time(&mut self, start_time: f64) {
@@ -199,10 +146,6 @@ impl FmuModel for Dummy {
         }
         self.a = self.accel(self.x, self.v);
         Ok(())
-    }
-
-    fn inputs_changed(&mut self) {
-        self.a = self.accel(self.x, self.v);
     }
 
     fn do_step(&mut self, time: f64, step: f64) -> StepOutcome {
@@ -230,33 +173,9 @@ impl FmuModel for Dummy {
         self.t
     }
 
-    fn serialize_state(&self, out: &mut Vec<u8>) {
-        for x in [self.t, self.x, self.v, self.f, self.k, self.m, self.a] {
-            out.extend_from_slice(&x.to_le_bytes());
-        }
-        out.push(self.damped as u8);
-        out.extend_from_slice(&self.nsub.to_le_bytes());
-        out.extend_from_slice(&self.steps.to_le_bytes());
-    }
-
-    fn deserialize_state(bytes: &[u8]) -> Result<Self, ModelError> {
-        if bytes.len() != 7 * 8 + 1 + 8 {
-            return Err(ModelError(format!("dummy state has {} bytes, expected 65", bytes.len())));
-        }
-        let f = |i: usize| f64::from_le_bytes(bytes[8 * i..8 * i + 8].try_into().unwrap());
-        let i32_at = |o: usize| i32::from_le_bytes(bytes[o..o + 4].try_into().unwrap());
-        Ok(Dummy {
-            t: f(0),
-            x: f(1),
-            v: f(2),
-            f: f(3),
-            k: f(4),
-            m: f(5),
-            a: f(6),
-            damped: bytes[56] != 0,
-            nsub: i32_at(57),
-            steps: i32_at(61),
-        })
+    fn restored(&mut self) -> Result<(), ModelError> {
+        self.a = self.accel(self.x, self.v);
+        Ok(())
     }
 }
 
@@ -829,7 +748,10 @@ fn a_refused_multi_value_set_changes_nothing() {
     let fmu = in_state(State::InitializationMode);
     let before = fmu.get_real(&[X, F, K, M]).1;
     // Rejected by the model at the 3rd value (k < 0) after two were set.
-    fmu.refused(fmu.set_real(&[F, K, X, K, M], &[1.0, 7.0, 0.5, -1.0, 3.0]), "fmi2SetReal: k = -1 must be >= 0");
+    fmu.refused(
+        fmu.set_real(&[F, K, X, K, M], &[1.0, 7.0, 0.5, -1.0, 3.0]),
+        "fmi2SetReal: k = -1 refused: below its minimum 0; the previous value is kept",
+    );
     assert_eq!(fmu.state(), State::Error);
     let after = fmu.get_real(&[X, F, K, M]).1;
     assert_eq!(
@@ -843,16 +765,16 @@ fn a_refused_multi_value_set_changes_nothing() {
     assert_eq!(fmu.real(F), 0.0);
 
     let fmu = in_state(State::InitializationMode);
-    fmu.refused(fmu.set_integer(&[NSUB, NSUB], &[3, 0]), "nsub = 0 must be >= 1");
+    fmu.refused(fmu.set_integer(&[NSUB, NSUB], &[3, 0]), "nsub = 0 refused: must be >= 1");
     assert_eq!(fmu.get_integer(&[NSUB]).1, vec![10]);
 }
 
 #[test]
 fn non_finite_reals_reach_the_model_which_refuses() {
     let fmu = in_state(State::StepComplete);
-    fmu.refused(fmu.set_real(&[F], &[f64::NAN]), "fmi2SetReal: value NaN for vr 2 is not finite");
+    fmu.refused(fmu.set_real(&[F], &[f64::NAN]), "fmi2SetReal: F = NaN refused: not finite");
     let fmu = in_state(State::StepComplete);
-    fmu.refused(fmu.set_real(&[F], &[f64::INFINITY]), "value inf for vr 2 is not finite");
+    fmu.refused(fmu.set_real(&[F], &[f64::INFINITY]), "F = inf refused: not finite");
     assert_eq!(fmu.real(F), 0.0);
 }
 

@@ -2,7 +2,7 @@
 //! voltage = R i + Ke w, electrical power = u i, and the energy books
 //! electrical energy = drive work + copper loss, in the physics and through the FMU.
 
-use fanuc_am100ib::fmi2::{FmuModel, StepOutcome};
+use fanuc_am100ib::fmi2::{Direct, FmuModel, StepOutcome};
 use fanuc_am100ib::fmu::{RobotFmu, DEFAULT_SOLVER_STEP};
 use fanuc_am100ib::robot::drive::MotorInputs;
 use fanuc_am100ib::robot::forward_dynamics::inverse_dynamics;
@@ -109,13 +109,13 @@ fn vr(name: &str) -> u32 {
         .value_reference
 }
 
-fn get(m: &RobotFmu, name: &str) -> f64 {
+fn get(m: &Direct<RobotFmu>, name: &str) -> f64 {
     m.get_real(vr(name)).unwrap()
 }
 
 #[test]
 fn fmu_outputs_obey_the_motor_equations_with_non_default_parameters() {
-    let mut m = RobotFmu::new();
+    let mut m = Direct::<RobotFmu>::new();
     let kt = [0.5, 0.7, 0.9, 0.3, 0.4, 0.45];
     let ke = [0.5, 0.7, 0.9, 0.3, 0.4, 0.45];
     let r = [0.4, 0.8, 1.1, 3.0, 4.5, 6.0];
@@ -126,19 +126,16 @@ fn fmu_outputs_obey_the_motor_equations_with_non_default_parameters() {
         m.set_real(vr(&format!("joint[{i}].angle")), 0.1 * i as f64).unwrap();
     }
     m.exit_initialization().unwrap();
-    let mut t = 0.0;
     let mut checked_moving = 0;
     for k in 0..40 {
         let tau = torques(&Vec6::zeros(), k);
         for i in 1..=6 {
             m.set_real(vr(&format!("drive[{i}].torque")), tau[i - 1]).unwrap();
         }
-        m.inputs_changed();
         // Just after the input change (feed-through) and after the step.
         for phase in 0..2 {
             if phase == 1 {
-                assert_eq!(m.do_step(t, 0.05), StepOutcome::Completed);
-                t += 0.05;
+                assert_eq!(m.do_step(0.05), StepOutcome::Completed);
             }
             for i in 1..=6 {
                 let (c, u, p, w) = (
@@ -164,20 +161,17 @@ fn fmu_outputs_obey_the_motor_equations_with_non_default_parameters() {
 
 #[test]
 fn serialized_state_carries_the_electrical_integrals() {
-    let mut m = RobotFmu::new();
+    let mut m = Direct::<RobotFmu>::new();
     m.exit_initialization().unwrap();
     m.set_real(vr("drive[2].torque"), 2.0).unwrap();
-    m.inputs_changed();
-    assert_eq!(m.do_step(0.0, 0.3), StepOutcome::Completed);
-    let mut bytes = Vec::new();
-    m.serialize_state(&mut bytes);
-    let mut back = RobotFmu::deserialize_state(&bytes).unwrap();
+    assert_eq!(m.do_step(0.3), StepOutcome::Completed);
+    let mut back = Direct::<RobotFmu>::deserialize(&m.serialize(), true).unwrap();
     for name in ["drives.electricalEnergy", "drives.copperLoss", "motor[2].current", "motor[2].voltage"] {
         assert_eq!(get(&back, name).to_bits(), get(&m, name).to_bits(), "{name}");
     }
     assert!(get(&m, "drives.copperLoss") > 0.0);
-    assert_eq!(m.do_step(0.3, 0.2), StepOutcome::Completed);
-    assert_eq!(back.do_step(0.3, 0.2), StepOutcome::Completed);
+    assert_eq!(m.do_step(0.2), StepOutcome::Completed);
+    assert_eq!(back.do_step(0.2), StepOutcome::Completed);
     assert_eq!(get(&back, "drives.electricalEnergy").to_bits(), get(&m, "drives.electricalEnergy").to_bits());
     assert_eq!(RobotFmu::STATE_FORMAT_VERSION, 2);
 }

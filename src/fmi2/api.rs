@@ -258,7 +258,7 @@ pub unsafe fn reset<M: FmuModel>(c: fmi2Component) -> fmi2Status {
 // ---------------------------------------------------------------------------
 // Getting and setting variables
 
-unsafe fn get_scalars<M: FmuModel, S: Scalar>(
+unsafe fn get_scalars<M: FmuModel, S: Scalar<M>>(
     c: fmi2Component,
     call: Call,
     vr: *const fmi2ValueReference,
@@ -279,7 +279,7 @@ unsafe fn get_scalars<M: FmuModel, S: Scalar>(
     )
 }
 
-unsafe fn set_scalars<M: FmuModel, S: Scalar>(
+unsafe fn set_scalars<M: FmuModel, S: Scalar<M>>(
     c: fmi2Component,
     call: Call,
     vr: *const fmi2ValueReference,
@@ -488,7 +488,7 @@ pub unsafe fn serialized_fmu_state_size<M: FmuModel>(
             }
             match Snapshot::<M>::from_ptr(fmu_state, inst.state_tag) {
                 Ok(snapshot) => {
-                    *size = snapshot.serialize(&inst.guid).len();
+                    *size = snapshot.serialize(&inst.table, &inst.guid).len();
                     fmi2OK
                 }
                 Err(e) => inst.fail(call, e),
@@ -513,7 +513,7 @@ pub unsafe fn serialize_fmu_state<M: FmuModel>(
                 Ok(s) => s,
                 Err(e) => return inst.fail(call, e),
             };
-            let bytes = snapshot.serialize(&inst.guid);
+            let bytes = snapshot.serialize(&inst.table, &inst.guid);
             if size != bytes.len() {
                 return inst.fail(
                     call,
@@ -547,7 +547,7 @@ pub unsafe fn de_serialize_fmu_state<M: FmuModel>(
             let Some(bytes) = slice(serialized_state as *const u8, size) else {
                 return inst.fail(call, "serializedState is NULL");
             };
-            let snapshot = match Snapshot::<M>::deserialize(bytes, inst.state_tag, &inst.guid) {
+            let snapshot = match Snapshot::<M>::deserialize(bytes, &inst.table, inst.state_tag, &inst.guid) {
                 Ok(s) => s,
                 Err(e) => return inst.fail(call, e),
             };

@@ -17,12 +17,13 @@
 //! | 4 | `M::STATE_FORMAT_VERSION` |
 //! | 8 | payload length |
 //! | 1+8+1+8+1+8 | layer: state code, start time, stop-time flag, stop time, experiment-set flag, last successful time |
-//! | rest | `M::serialize_state` |
+//! | rest | the model: its table's stored values and internal fields ([`Table::serialize`]) |
 
 use super::guid::fnv1a_128;
 use super::instance::LayerState;
 use super::model::FmuModel;
 use super::state_machine::State;
+use super::table::Table;
 
 /// Bumped whenever the layout above changes.
 pub const LAYER_FORMAT_VERSION: u32 = 1;
@@ -72,13 +73,13 @@ impl<M: FmuModel> Snapshot<M> {
     }
 
     /// The serialized form (see the module docs).
-    pub fn serialize(&self, guid: &str) -> Vec<u8> {
-        let mut model = Vec::new();
-        self.model.serialize_state(&mut model);
+    pub fn serialize(&self, table: &Table<M>, guid: &str) -> Vec<u8> {
+        let mut model = Vec::with_capacity(8 * table.state_len());
+        table.serialize(&self.model, &mut model);
         let mut out = Vec::with_capacity(64 + guid.len() + LAYER_BYTES + model.len());
         out.extend_from_slice(MAGIC);
         out.extend_from_slice(&LAYER_FORMAT_VERSION.to_le_bytes());
-        put_str(&mut out, env!("CARGO_PKG_VERSION"));
+        put_str(&mut out, M::VERSION);
         put_str(&mut out, guid);
         out.extend_from_slice(&M::STATE_FORMAT_VERSION.to_le_bytes());
         out.extend_from_slice(&((LAYER_BYTES + model.len()) as u64).to_le_bytes());
@@ -95,7 +96,7 @@ impl<M: FmuModel> Snapshot<M> {
 
     /// Parse [`Snapshot::serialize`] output, refusing anything that is not a
     /// complete state of exactly this FMU (the message says why).
-    pub fn deserialize(bytes: &[u8], tag: u128, guid: &str) -> Result<Self, String> {
+    pub fn deserialize(bytes: &[u8], table: &Table<M>, tag: u128, guid: &str) -> Result<Self, String> {
         let mut r = Reader { bytes, pos: 0 };
         if r.take(8)? != MAGIC {
             return Err("not a serialized FMU state of this FMU (bad magic bytes)".into());
@@ -108,7 +109,7 @@ impl<M: FmuModel> Snapshot<M> {
         }
         let version = r.str()?;
         let their_guid = r.str()?;
-        let ours = env!("CARGO_PKG_VERSION");
+        let ours = M::VERSION;
         if version != ours || their_guid != guid {
             return Err(format!(
                 "state is from FMU version {version} (GUID {their_guid}), this is {ours} (GUID {guid})"
@@ -142,7 +143,9 @@ impl<M: FmuModel> Snapshot<M> {
         let stop_time = r.f64()?;
         let experiment_set = r.take(1)?[0] != 0;
         let last_successful_time = r.f64()?;
-        let model = M::deserialize_state(&bytes[r.pos..]).map_err(|e| e.0)?;
+        let mut model = M::new();
+        table.deserialize(&bytes[r.pos..], &mut model).map_err(|e| format!("model state: {e}"))?;
+        model.restored().map_err(|e| format!("model state: {e}"))?;
         let layer = LayerState {
             state,
             start_time,

@@ -21,7 +21,7 @@ pub fn fnv1a_128(bytes: &[u8]) -> u128 {
 
 /// The GUID of model `M`, formatted `{xxxxxxxx-xxxx-xxxx-xxxx-xxxxxxxxxxxx}`.
 pub fn guid<M: FmuModel>() -> String {
-    guid_from_parts(M::MODEL_IDENTIFIER, env!("CARGO_PKG_VERSION"), &M::variables())
+    guid_from_parts(M::MODEL_IDENTIFIER, M::VERSION, &M::variables())
 }
 
 /// The GUID from its parts (what [`guid`] hashes).

@@ -6,16 +6,16 @@
 //! refuses a call goes through [`Instance::fail`], which logs the message
 //! (always sent) and moves the instance to [`State::Error`], as the standard
 //! requires after `fmi2Error`. A refused call never leaves the model half
-//! changed: a multi-value set that the model rejects at the k-th value is
-//! undone before returning.
+//! changed: a set checks every value before it writes any.
 
 use std::fmt::Display;
 use std::path::{Path, PathBuf};
 
 use super::fmu_state::snapshot_tag;
 use super::logging::{Category, Logger};
-use super::model::{FmuModel, ModelError, StepOutcome};
+use super::model::{FmuModel, StepOutcome};
 use super::state_machine::{Call, State};
+use super::table::{Declared, GetSet, Phase, Table};
 use super::types::{fmi2Boolean, fmi2Integer, fmi2Real, fmi2Status};
 use crate::variables::{VarType, Variable};
 
@@ -48,16 +48,13 @@ pub struct Instance<M: FmuModel> {
     pub(crate) model: M,
     pub(crate) layer: LayerState,
     pub(crate) logger: Logger,
-    /// The variable table, sorted by value reference.
-    variables: Vec<Variable>,
+    /// The model's variable table (built once per instance).
+    pub(crate) table: Table<M>,
     resource_dir: Option<PathBuf>,
     /// [`super::guid::guid`] of `M` and the tag of its FMU-state snapshots,
     /// computed once at instantiation.
     pub(crate) guid: String,
     pub(crate) state_tag: u128,
-    /// Previous values of a multi-value set, to undo it if the model refuses
-    /// a later value. Kept to avoid an allocation per call.
-    undo: Vec<u64>,
 }
 
 /// Absolute + relative tolerance used to compare times.
@@ -67,12 +64,8 @@ pub fn time_tolerance(t: f64) -> f64 {
 
 impl<M: FmuModel> Instance<M> {
     pub fn new(model: M, logger: Logger, resource_dir: Option<PathBuf>, guid: String) -> Self {
-        let mut variables = M::variables();
-        variables.sort_by_key(|v| v.value_reference);
         let state_tag = snapshot_tag(&guid);
-        // Room for a set of every variable, so that the step loop's sets never allocate.
-        let undo = Vec::with_capacity(variables.len());
-        Instance { model, layer: LayerState::fresh(), logger, variables, resource_dir, guid, state_tag, undo }
+        Instance { model, layer: LayerState::fresh(), logger, table: M::table(), resource_dir, guid, state_tag }
     }
 
     pub fn state(&self) -> State {
@@ -125,21 +118,27 @@ impl<M: FmuModel> Instance<M> {
         }
     }
 
-    fn lookup(&self, vr: u32) -> Option<&Variable> {
-        self.variables.binary_search_by_key(&vr, |v| v.value_reference).ok().map(|i| &self.variables[i])
+    fn phase(&self) -> Phase {
+        match self.layer.state {
+            State::Instantiated | State::InitializationMode => Phase::BeforeInitialization,
+            _ => Phase::Initialized,
+        }
     }
 
-    /// Check that `vr` exists and has type `ty`; on error the message.
-    fn check_type(&self, vr: u32, ty: VarType) -> Result<&Variable, String> {
-        let v = self.lookup(vr).ok_or_else(|| format!("unknown value reference {vr}"))?;
+    /// The row of `vr` if it exists and has type `ty`; on error the message.
+    fn row_of_type(&self, vr: u32, ty: VarType) -> Result<&Declared<M>, String> {
+        let row = self.table.lookup(vr).ok_or_else(|| format!("unknown value reference {vr}"))?;
+        let v = &row.variable;
         if v.var_type != ty {
             return Err(format!("value reference {vr} ('{}') is a {:?} variable, not {ty:?}", v.name, v.var_type));
         }
-        Ok(v)
+        Ok(row)
     }
 
-    fn check_settable(&self, vr: u32, ty: VarType) -> Result<(), String> {
-        let v = self.check_type(vr, ty)?;
+    /// The row of `vr` if it may be set now with a value of type `ty`.
+    fn settable_row(&self, vr: u32, ty: VarType) -> Result<&Declared<M>, String> {
+        let row = self.row_of_type(vr, ty)?;
+        let v: &Variable = &row.variable;
         let state = self.layer.state;
         let ok = match state {
             State::Instantiated | State::InitializationMode => v.settable_before_init(),
@@ -147,7 +146,7 @@ impl<M: FmuModel> Instance<M> {
             _ => false,
         };
         if ok {
-            Ok(())
+            Ok(row)
         } else {
             Err(format!(
                 "variable '{}' (value reference {vr}, causality {:?}, variability {:?}) cannot be set in state {state}",
@@ -157,65 +156,37 @@ impl<M: FmuModel> Instance<M> {
     }
 
     /// `fmi2Get{Real,Integer,Boolean}` on checked slices (`vrs.len() == out.len()`).
-    pub fn get_values<S: Scalar>(&mut self, call: Call, vrs: &[u32], out: &mut [S::C]) -> fmi2Status {
+    pub fn get_values<S: Scalar<M>>(&mut self, call: Call, vrs: &[u32], out: &mut [S::C]) -> fmi2Status {
+        let phase = self.phase();
         for (&vr, slot) in vrs.iter().zip(out.iter_mut()) {
-            if let Err(msg) = self.check_type(vr, S::TYPE) {
-                return self.fail(call, msg);
-            }
-            match S::get(&self.model, vr) {
-                Ok(v) => *slot = S::to_c(v),
-                Err(e) => return self.fail(call, e),
+            let value = self.row_of_type(vr, S::TYPE).map(|row| S::R::get(row, &self.model, phase));
+            match value {
+                Ok(Some(v)) => *slot = S::to_c(v),
+                Ok(None) => unreachable!("the row's type was checked"),
+                Err(msg) => return self.fail(call, msg),
             }
         }
         fmi2Status::fmi2OK
     }
 
-    /// `fmi2Set{Real,Integer,Boolean}`: all value references are checked
-    /// first; values the model refuses undo the ones already set.
-    pub fn set_values<S: Scalar>(&mut self, call: Call, vrs: &[u32], values: &[S::C]) -> fmi2Status {
-        for &vr in vrs {
-            if let Err(msg) = self.check_settable(vr, S::TYPE) {
+    /// `fmi2Set{Real,Integer,Boolean}`: every value reference and every value is
+    /// checked before any value is written, so a refused call changes nothing.
+    pub fn set_values<S: Scalar<M>>(&mut self, call: Call, vrs: &[u32], values: &[S::C]) -> fmi2Status {
+        for (&vr, &value) in vrs.iter().zip(values) {
+            let checked = self.settable_row(vr, S::TYPE).and_then(|row| S::R::check(row, S::from_c(value)));
+            if let Err(msg) = checked {
                 return self.fail(call, msg);
             }
         }
-        if let [vr] = vrs {
-            // The model contract: a refused set changes nothing.
-            if let Err(e) = S::set(&mut self.model, *vr, S::from_c(values[0])) {
-                return self.fail(call, e);
-            }
-        } else {
-            let mut undo = std::mem::take(&mut self.undo);
-            undo.clear();
-            let mut failure = None;
-            for (&vr, &value) in vrs.iter().zip(values) {
-                let result =
-                    S::get(&self.model, vr).and_then(|old| S::set(&mut self.model, vr, S::from_c(value)).map(|()| old));
-                match result {
-                    Ok(old) => undo.push(S::to_bits(old)),
-                    Err(e) => {
-                        failure = Some(e);
-                        break;
-                    }
-                }
-            }
-            let mut undo_failed = None;
-            if failure.is_some() {
-                for (&vr, &old) in vrs.iter().zip(&undo).rev() {
-                    if let Err(e) = S::set(&mut self.model, vr, S::from_bits(old)) {
-                        undo_failed = Some(e);
-                    }
-                }
-            }
-            self.undo = undo;
-            if let Some(e) = undo_failed {
-                return self.fatal(call, format_args!("could not undo a refused set: {e}"));
-            }
-            if let Some(e) = failure {
-                return self.fail(call, e);
+        let phase = self.phase();
+        for (&vr, &value) in vrs.iter().zip(values) {
+            let row = self.table.lookup(vr).expect("checked above");
+            if let Err(msg) = S::R::write(row, &mut self.model, phase, S::from_c(value)) {
+                return self.fatal(call, format_args!("a checked value could not be written: {msg}"));
             }
         }
-        if self.layer.state == State::StepComplete && !vrs.is_empty() {
-            self.model.inputs_changed();
+        if !vrs.is_empty() {
+            self.model.values_changed();
         }
         fmi2Status::fmi2OK
     }
@@ -333,26 +304,21 @@ impl<M: FmuModel> Instance<M> {
     }
 }
 
-/// The three FMI scalar types, to write get/set once.
-pub trait Scalar {
-    /// The C type of the value arrays.
+/// The three FMI scalar types, to write get/set once: the C type of the value arrays and
+/// the Rust type of the table.
+pub trait Scalar<M> {
     type C: Copy;
-    /// The model's Rust type.
-    type R: Copy;
+    type R: GetSet<M>;
     const TYPE: VarType;
     fn from_c(c: Self::C) -> Self::R;
     fn to_c(r: Self::R) -> Self::C;
-    fn to_bits(r: Self::R) -> u64;
-    fn from_bits(b: u64) -> Self::R;
-    fn get<M: FmuModel>(m: &M, vr: u32) -> Result<Self::R, ModelError>;
-    fn set<M: FmuModel>(m: &mut M, vr: u32, v: Self::R) -> Result<(), ModelError>;
 }
 
 pub struct RealScalar;
 pub struct IntegerScalar;
 pub struct BooleanScalar;
 
-impl Scalar for RealScalar {
+impl<M> Scalar<M> for RealScalar {
     type C = fmi2Real;
     type R = f64;
     const TYPE: VarType = VarType::Real;
@@ -362,21 +328,9 @@ impl Scalar for RealScalar {
     fn to_c(r: f64) -> f64 {
         r
     }
-    fn to_bits(r: f64) -> u64 {
-        r.to_bits()
-    }
-    fn from_bits(b: u64) -> f64 {
-        f64::from_bits(b)
-    }
-    fn get<M: FmuModel>(m: &M, vr: u32) -> Result<f64, ModelError> {
-        m.get_real(vr)
-    }
-    fn set<M: FmuModel>(m: &mut M, vr: u32, v: f64) -> Result<(), ModelError> {
-        m.set_real(vr, v)
-    }
 }
 
-impl Scalar for IntegerScalar {
+impl<M> Scalar<M> for IntegerScalar {
     type C = fmi2Integer;
     type R = i32;
     const TYPE: VarType = VarType::Integer;
@@ -386,21 +340,9 @@ impl Scalar for IntegerScalar {
     fn to_c(r: i32) -> i32 {
         r
     }
-    fn to_bits(r: i32) -> u64 {
-        r as u32 as u64
-    }
-    fn from_bits(b: u64) -> i32 {
-        b as u32 as i32
-    }
-    fn get<M: FmuModel>(m: &M, vr: u32) -> Result<i32, ModelError> {
-        m.get_integer(vr)
-    }
-    fn set<M: FmuModel>(m: &mut M, vr: u32, v: i32) -> Result<(), ModelError> {
-        m.set_integer(vr, v)
-    }
 }
 
-impl Scalar for BooleanScalar {
+impl<M> Scalar<M> for BooleanScalar {
     type C = fmi2Boolean;
     type R = bool;
     const TYPE: VarType = VarType::Boolean;
@@ -409,17 +351,5 @@ impl Scalar for BooleanScalar {
     }
     fn to_c(r: bool) -> fmi2Boolean {
         r as fmi2Boolean
-    }
-    fn to_bits(r: bool) -> u64 {
-        r as u64
-    }
-    fn from_bits(b: u64) -> bool {
-        b != 0
-    }
-    fn get<M: FmuModel>(m: &M, vr: u32) -> Result<bool, ModelError> {
-        m.get_boolean(vr)
-    }
-    fn set<M: FmuModel>(m: &mut M, vr: u32, v: bool) -> Result<(), ModelError> {
-        m.set_boolean(vr, v)
     }
 }

@@ -19,6 +19,7 @@
 //! `canBeInstantiatedOnlyOncePerProcess="false"`,
 //! `canNotUseMemoryManagementFunctions="true"`, `maxOutputDerivativeOrder="0"`.
 pub mod api;
+pub mod direct;
 mod export;
 pub mod fmu_state;
 pub mod guid;
@@ -27,8 +28,10 @@ pub mod logging;
 pub mod model;
 pub mod resource;
 pub mod state_machine;
+pub mod table;
 pub mod types;
 
+pub use direct::Direct;
 pub use guid::guid;
 pub use logging::LOG_CATEGORIES;
 pub use model::{FmuModel, ModelError, StepOutcome};

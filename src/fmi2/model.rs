@@ -5,6 +5,7 @@
 //! a model only knows its equations, its variable table and how to read and
 //! write its own variables.
 
+use super::table::Table;
 use crate::variables::Variable;
 
 /// Why a model refused a call: the message names the variable and the value.
@@ -29,10 +30,10 @@ pub enum StepOutcome {
 
 /// A model that the FMI 2.0 co-simulation layer can wrap.
 ///
-/// Contract: every method leaves the model consistent when it returns an error
-/// (a rejected `set_*` changes nothing). Value references passed in have already
-/// been checked against [`FmuModel::variables`] for existence, type, and whether
-/// the current FMI state allows setting them.
+/// Its variables are declared once, in [`FmuModel::table`]: metadata and where each value
+/// lives. The layer does every `fmi2Get*`/`fmi2Set*` through the table (type and state
+/// checks, range checks, refusal messages; a call with one refused value changes nothing)
+/// and makes FMU states from it; the model only says what follows from a change.
 pub trait FmuModel: Sized + Clone + Send + 'static {
     /// `modelIdentifier` of the FMU (also the shared library's file name).
     const MODEL_IDENTIFIER: &'static str;
@@ -40,20 +41,23 @@ pub trait FmuModel: Sized + Clone + Send + 'static {
     const MODEL_NAME: &'static str;
     /// Description for the modelDescription.
     const DESCRIPTION: &'static str;
-    /// Bumped whenever the serialized state layout changes.
+    /// The FMU's version: part of the GUID, and FMU states of another version are refused.
+    const VERSION: &'static str;
+    /// Bumped whenever the serialized state layout changes (see [`Table`]).
     const STATE_FORMAT_VERSION: u32;
 
-    /// The variable table, sorted by value reference.
-    fn variables() -> Vec<Variable>;
+    /// Every variable of the model, and its internal state fields.
+    fn table() -> Table<Self>;
+
+    /// The variables' metadata, sorted by value reference.
+    fn variables() -> Vec<Variable> {
+        Self::table().variables()
+    }
 
     /// The name of value reference `vr` for a message (`"vr N"` if the table has none).
     /// It builds the whole table, so it is meant for refusals, not for hot paths.
     fn variable_name(vr: u32) -> String {
-        Self::variables()
-            .into_iter()
-            .find(|v| v.value_reference == vr)
-            .map(|v| v.name)
-            .unwrap_or_else(|| format!("vr {vr}"))
+        Self::table().lookup(vr).map(|r| r.variable.name.clone()).unwrap_or_else(|| format!("vr {vr}"))
     }
 
     /// `(startTime, stopTime, stepSize)` of the DefaultExperiment.
@@ -62,12 +66,10 @@ pub trait FmuModel: Sized + Clone + Send + 'static {
     /// A model with every variable at its start value.
     fn new() -> Self;
 
-    fn get_real(&self, vr: u32) -> Result<f64, ModelError>;
-    fn set_real(&mut self, vr: u32, value: f64) -> Result<(), ModelError>;
-    fn get_integer(&self, vr: u32) -> Result<i32, ModelError>;
-    fn set_integer(&mut self, vr: u32, value: i32) -> Result<(), ModelError>;
-    fn get_boolean(&self, vr: u32) -> Result<bool, ModelError>;
-    fn set_boolean(&mut self, vr: u32, value: bool) -> Result<(), ModelError>;
+    /// Called once after every `fmi2Set*` call that changed values: before
+    /// initialization ends these are start values and parameters, afterwards inputs.
+    /// Outputs read next must reflect them.
+    fn values_changed(&mut self) {}
 
     /// Called by `fmi2SetupExperiment`... `fmi2EnterInitializationMode`: the start time.
     fn set_start_time(&mut self, start_time: f64);
@@ -76,21 +78,14 @@ pub trait FmuModel: Sized + Clone + Send + 'static {
     /// build what depends on them, and make the outputs valid at the start time.
     fn exit_initialization(&mut self) -> Result<(), ModelError>;
 
-    /// Called after `fmi2Set*` of inputs in StepComplete, so that outputs read
-    /// before the next step reflect the new inputs (feed-through outputs).
-    fn inputs_changed(&mut self) {}
-
     /// Advance from `time` (== the model's current time) by `step > 0`.
     fn do_step(&mut self, time: f64, step: f64) -> StepOutcome;
 
     /// The model's current time.
     fn time(&self) -> f64;
 
-    /// Append the complete state (everything needed to continue bit-identically,
-    /// parameters included) in a pointer-free, little-endian layout.
-    fn serialize_state(&self, out: &mut Vec<u8>);
-
-    /// Rebuild a model from [`FmuModel::serialize_state`] output (without the
-    /// FMI layer's header). Refuses truncated or inconsistent data.
-    fn deserialize_state(bytes: &[u8]) -> Result<Self, ModelError>;
+    /// Called after an FMU state was deserialized into a fresh model (every stored value
+    /// and internal field written and checked one by one): check what needs several
+    /// values at once and rebuild what is derived from them.
+    fn restored(&mut self) -> Result<(), ModelError>;
 }

@@ -44,19 +44,34 @@ impl Inertia {
     pub fn from_matrix(m: &Mat3) -> Self {
         Inertia { xx: m[(0, 0)], yy: m[(1, 1)], zz: m[(2, 2)], xy: m[(0, 1)], xz: m[(0, 2)], yz: m[(1, 2)] }
     }
+}
 
-    fn component(&self, k: usize) -> f64 {
-        [self.xx, self.yy, self.zz, self.xy, self.xz, self.yz][k]
+/// Component `k` in [`INERTIA_COMPONENTS`] order (xx, yy, zz, xy, xz, yz).
+impl std::ops::Index<usize> for Inertia {
+    type Output = f64;
+    fn index(&self, k: usize) -> &f64 {
+        match k {
+            0 => &self.xx,
+            1 => &self.yy,
+            2 => &self.zz,
+            3 => &self.xy,
+            4 => &self.xz,
+            5 => &self.yz,
+            _ => panic!("inertia component {k} (0..6)"),
+        }
     }
+}
 
-    fn component_mut(&mut self, k: usize) -> &mut f64 {
+impl std::ops::IndexMut<usize> for Inertia {
+    fn index_mut(&mut self, k: usize) -> &mut f64 {
         match k {
             0 => &mut self.xx,
             1 => &mut self.yy,
             2 => &mut self.zz,
             3 => &mut self.xy,
             4 => &mut self.xz,
-            _ => &mut self.yz,
+            5 => &mut self.yz,
+            _ => panic!("inertia component {k} (0..6)"),
         }
     }
 }
@@ -547,34 +562,50 @@ pub fn parameter_table() -> Vec<ParamSpec> {
     t
 }
 
+/// The field of [`RobotParams`] that row `$id` is, borrowed as `$($borrow)*` (`&` or
+/// `&mut`): the one list behind [`RobotParams::get`] and [`RobotParams::value_mut`].
+macro_rules! param_field {
+    ($params:expr, $id:expr, $($borrow:tt)+) => {{
+        let p = $params;
+        match $id {
+            ParamId::JointOrigin { joint, axis } => $($borrow)+ p.joint_origins[joint][axis],
+            ParamId::LinkMass(l) => $($borrow)+ p.links[l].mass,
+            ParamId::LinkCom { link, axis } => $($borrow)+ p.links[link].com[axis],
+            ParamId::LinkInertia { link, component } => $($borrow)+ p.links[link].inertia[component],
+            ParamId::PayloadMass => $($borrow)+ p.payload.mass,
+            ParamId::PayloadCom(a) => $($borrow)+ p.payload.com[a],
+            ParamId::PayloadInertia(c) => $($borrow)+ p.payload.inertia[c],
+            ParamId::Ratio(d) => $($borrow)+ p.drives[d].ratio,
+            ParamId::RotorInertia(d) => $($borrow)+ p.drives[d].rotor_inertia,
+            ParamId::Viscous(d) => $($borrow)+ p.drives[d].viscous,
+            ParamId::Coulomb(d) => $($borrow)+ p.drives[d].coulomb,
+            ParamId::CoulombSpeed(d) => $($borrow)+ p.drives[d].coulomb_speed,
+            ParamId::TorqueConstant(m) => $($borrow)+ p.motors[m].torque_constant,
+            ParamId::BackEmfConstant(m) => $($borrow)+ p.motors[m].back_emf_constant,
+            ParamId::Resistance(m) => $($borrow)+ p.motors[m].resistance,
+            ParamId::LowerLimit(j) => $($borrow)+ p.limits[j].lower,
+            ParamId::UpperLimit(j) => $($borrow)+ p.limits[j].upper,
+            ParamId::MaxSpeed(j) => $($borrow)+ p.limits[j].max_speed,
+            ParamId::StopStiffness(j) => $($borrow)+ p.limits[j].stop_stiffness,
+            ParamId::StopDamping(j) => $($borrow)+ p.limits[j].stop_damping,
+            ParamId::Gravity(a) => $($borrow)+ p.gravity[a],
+            ParamId::ToolOffset(a) => $($borrow)+ p.tool.offset[a],
+            ParamId::ToolOrientation(a) => $($borrow)+ p.tool.wpr[a],
+        }
+    }};
+}
+
 impl RobotParams {
     /// The value of one table row.
     pub fn get(&self, id: ParamId) -> f64 {
-        match id {
-            ParamId::JointOrigin { joint, axis } => self.joint_origins[joint][axis],
-            ParamId::LinkMass(l) => self.links[l].mass,
-            ParamId::LinkCom { link, axis } => self.links[link].com[axis],
-            ParamId::LinkInertia { link, component } => self.links[link].inertia.component(component),
-            ParamId::PayloadMass => self.payload.mass,
-            ParamId::PayloadCom(a) => self.payload.com[a],
-            ParamId::PayloadInertia(c) => self.payload.inertia.component(c),
-            ParamId::Ratio(d) => self.drives[d].ratio,
-            ParamId::RotorInertia(d) => self.drives[d].rotor_inertia,
-            ParamId::Viscous(d) => self.drives[d].viscous,
-            ParamId::Coulomb(d) => self.drives[d].coulomb,
-            ParamId::CoulombSpeed(d) => self.drives[d].coulomb_speed,
-            ParamId::TorqueConstant(m) => self.motors[m].torque_constant,
-            ParamId::BackEmfConstant(m) => self.motors[m].back_emf_constant,
-            ParamId::Resistance(m) => self.motors[m].resistance,
-            ParamId::LowerLimit(j) => self.limits[j].lower,
-            ParamId::UpperLimit(j) => self.limits[j].upper,
-            ParamId::MaxSpeed(j) => self.limits[j].max_speed,
-            ParamId::StopStiffness(j) => self.limits[j].stop_stiffness,
-            ParamId::StopDamping(j) => self.limits[j].stop_damping,
-            ParamId::Gravity(a) => self.gravity[a],
-            ParamId::ToolOffset(a) => self.tool.offset[a],
-            ParamId::ToolOrientation(a) => self.tool.wpr[a],
-        }
+        *param_field!(self, id, &)
+    }
+
+    /// The value of one table row, to write. Unchecked: the FMU's variable table checks a
+    /// value's own range (finite, the row's minimum) before it writes;
+    /// [`RobotParams::set`] does the same for Rust callers.
+    pub fn value_mut(&mut self, id: ParamId) -> &mut f64 {
+        param_field!(self, id, &mut)
     }
 
     /// Set one table row. Only the value's own range is checked here (finite, above
@@ -588,36 +619,8 @@ impl RobotParams {
                 return Err(format!("{} = {value} is below its minimum {min}", spec.name));
             }
         }
-        *self.slot(spec.id) = value;
+        *self.value_mut(spec.id) = value;
         Ok(())
-    }
-
-    fn slot(&mut self, id: ParamId) -> &mut f64 {
-        match id {
-            ParamId::JointOrigin { joint, axis } => &mut self.joint_origins[joint][axis],
-            ParamId::LinkMass(l) => &mut self.links[l].mass,
-            ParamId::LinkCom { link, axis } => &mut self.links[link].com[axis],
-            ParamId::LinkInertia { link, component } => self.links[link].inertia.component_mut(component),
-            ParamId::PayloadMass => &mut self.payload.mass,
-            ParamId::PayloadCom(a) => &mut self.payload.com[a],
-            ParamId::PayloadInertia(c) => self.payload.inertia.component_mut(c),
-            ParamId::Ratio(d) => &mut self.drives[d].ratio,
-            ParamId::RotorInertia(d) => &mut self.drives[d].rotor_inertia,
-            ParamId::Viscous(d) => &mut self.drives[d].viscous,
-            ParamId::Coulomb(d) => &mut self.drives[d].coulomb,
-            ParamId::CoulombSpeed(d) => &mut self.drives[d].coulomb_speed,
-            ParamId::TorqueConstant(m) => &mut self.motors[m].torque_constant,
-            ParamId::BackEmfConstant(m) => &mut self.motors[m].back_emf_constant,
-            ParamId::Resistance(m) => &mut self.motors[m].resistance,
-            ParamId::LowerLimit(j) => &mut self.limits[j].lower,
-            ParamId::UpperLimit(j) => &mut self.limits[j].upper,
-            ParamId::MaxSpeed(j) => &mut self.limits[j].max_speed,
-            ParamId::StopStiffness(j) => &mut self.limits[j].stop_stiffness,
-            ParamId::StopDamping(j) => &mut self.limits[j].stop_damping,
-            ParamId::Gravity(a) => &mut self.gravity[a],
-            ParamId::ToolOffset(a) => &mut self.tool.offset[a],
-            ParamId::ToolOrientation(a) => &mut self.tool.wpr[a],
-        }
     }
 
     /// Checks that need several values at once: physically valid inertia tensors

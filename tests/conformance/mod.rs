@@ -26,9 +26,10 @@ use std::ptr::{null, null_mut};
 
 use fanuc_am100ib::fmi2::api;
 use fanuc_am100ib::fmi2::state_machine::State;
+use fanuc_am100ib::fmi2::table::{Phase, Table};
 use fanuc_am100ib::fmi2::types::*;
 use fanuc_am100ib::fmi2::{guid, FmuModel, ModelError, StepOutcome};
-use fanuc_am100ib::variables::Variable;
+
 use fmi2Status::*;
 
 use crate::fmi_host::{callbacks, Inst, Log};
@@ -140,49 +141,30 @@ pub trait Subject: FmuModel {
 /// A value of `REAL_INPUT` that arms the injected panic of [`Faulty`].
 pub const FAULT_VALUE: f64 = -6.0221e23;
 
-/// `M` with one injected fault: after `REAL_INPUT` is set to [`FAULT_VALUE`],
-/// `do_step` panics. Everything else is `M`'s.
+/// `M` with one injected fault: once `REAL_INPUT` holds [`FAULT_VALUE`], `do_step`
+/// panics. Everything else is `M`'s (its table, projected onto the wrapper).
 #[derive(Clone)]
 pub struct Faulty<M> {
     inner: M,
-    armed: bool,
 }
 
 impl<M: Subject> FmuModel for Faulty<M> {
     const MODEL_IDENTIFIER: &'static str = M::MODEL_IDENTIFIER;
     const MODEL_NAME: &'static str = M::MODEL_NAME;
     const DESCRIPTION: &'static str = M::DESCRIPTION;
+    const VERSION: &'static str = M::VERSION;
     const STATE_FORMAT_VERSION: u32 = M::STATE_FORMAT_VERSION;
-    fn variables() -> Vec<Variable> {
-        M::variables()
+    fn table() -> Table<Self> {
+        M::table().project(|f: &Self| &f.inner, |f: &mut Self| &mut f.inner)
     }
     fn default_experiment() -> (f64, f64, f64) {
         M::default_experiment()
     }
     fn new() -> Self {
-        Faulty { inner: M::new(), armed: false }
+        Faulty { inner: M::new() }
     }
-    fn get_real(&self, vr: u32) -> Result<f64, ModelError> {
-        self.inner.get_real(vr)
-    }
-    fn set_real(&mut self, vr: u32, value: f64) -> Result<(), ModelError> {
-        if vr == M::REAL_INPUT && value == FAULT_VALUE {
-            self.armed = true;
-            return Ok(());
-        }
-        self.inner.set_real(vr, value)
-    }
-    fn get_integer(&self, vr: u32) -> Result<i32, ModelError> {
-        self.inner.get_integer(vr)
-    }
-    fn set_integer(&mut self, vr: u32, value: i32) -> Result<(), ModelError> {
-        self.inner.set_integer(vr, value)
-    }
-    fn get_boolean(&self, vr: u32) -> Result<bool, ModelError> {
-        self.inner.get_boolean(vr)
-    }
-    fn set_boolean(&mut self, vr: u32, value: bool) -> Result<(), ModelError> {
-        self.inner.set_boolean(vr, value)
+    fn values_changed(&mut self) {
+        self.inner.values_changed()
     }
     fn set_start_time(&mut self, start_time: f64) {
         self.inner.set_start_time(start_time)
@@ -190,11 +172,8 @@ impl<M: Subject> FmuModel for Faulty<M> {
     fn exit_initialization(&mut self) -> Result<(), ModelError> {
         self.inner.exit_initialization()
     }
-    fn inputs_changed(&mut self) {
-        self.inner.inputs_changed()
-    }
     fn do_step(&mut self, time: f64, step: f64) -> StepOutcome {
-        if self.armed {
+        if M::table().get::<f64>(&self.inner, M::REAL_INPUT, Phase::Initialized) == Some(FAULT_VALUE) {
             panic!("injected fault (conformance test)");
         }
         self.inner.do_step(time, step)
@@ -202,11 +181,8 @@ impl<M: Subject> FmuModel for Faulty<M> {
     fn time(&self) -> f64 {
         self.inner.time()
     }
-    fn serialize_state(&self, out: &mut Vec<u8>) {
-        self.inner.serialize_state(out)
-    }
-    fn deserialize_state(bytes: &[u8]) -> Result<Self, ModelError> {
-        M::deserialize_state(bytes).map(|inner| Faulty { inner, armed: false })
+    fn restored(&mut self) -> Result<(), ModelError> {
+        self.inner.restored()
     }
 }
 

@@ -180,7 +180,7 @@ fn static_j2_j3_torques_of_the_stretched_arm_match_a_hand_calculation() {
     // axis is -y, so holding the forearm takes a positive one.
     assert!((tau[1] + j2).abs() < 1e-9 * j2, "J2: {} vs hand {}", tau[1], -j2);
     assert!((tau[2] - j3).abs() < 1e-9 * j3, "J3: {} vs hand {}", tau[2], j3);
-    // The magnitudes AM100iB.md expects (about 400 and 100 N.m with 6 kg).
+    // The magnitudes docs/parameters.md expects (about 400 and 100 N.m with 6 kg).
     assert!((350.0..450.0).contains(&j2), "J2 {j2}");
     assert!((70.0..130.0).contains(&j3), "J3 {j3}");
 }

@@ -1,6 +1,6 @@
 //! The paper's Tables 2-5: the TCP read on the real robot's teach pendant for four
 //! sets of joint angles. `tests/data/validation-tables.csv` is a copy of
-//! `shared/reference/validation-tables.csv` (printed inputs and corrected inputs).
+//! the table of `docs/validation.md` (printed inputs and corrected inputs).
 
 use fanuc_am100ib::robot::joints::controller_to_physical;
 use fanuc_am100ib::robot::kinematics::tcp_pose;

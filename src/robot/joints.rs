@@ -1,6 +1,6 @@
 //! Joint axes and the controller/physical angle conventions.
 //!
-//! The chain of `AM100iB.md`: every link frame is parallel to WORLD in the zero pose
+//! The chain of `docs/robot.md`: every link frame is parallel to WORLD in the zero pose
 //! (upper arm vertical, forearm horizontal, wrist straight, flange along +X), and each
 //! joint rotates about one signed coordinate axis of its own frame:
 //!

@@ -6,7 +6,7 @@
 //!   FMU's `joint[i].*` variables show. J3 is the forearm angle relative to the horizontal.
 //! - **Physical angles** `theta1..theta6` are the rotations of the six joint axes, each
 //!   relative to its parent link. They equal the controller angles except
-//!   `theta3 = J2 + J3` (Fanuc's J2/J3 interaction, `AM100iB.md`). Dynamics, motors
+//!   `theta3 = J2 + J3` (Fanuc's J2/J3 interaction, `docs/robot.md`). Dynamics, motors
 //!   and gears live on physical angles: the J3 motor drives the physical J3 axis.
 //!
 //! Conversion is in [`joints`]; every function documents which convention it takes.

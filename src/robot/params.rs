@@ -148,8 +148,9 @@ pub struct RobotParams {
 /// Standard gravity (m/s2).
 pub const STANDARD_GRAVITY: f64 = 9.80665;
 
-/// Estimated envelopes (x, y, z edge lengths in m, link frame) used for the default inertias.
-const LINK_ENVELOPES: [[f64; 3]; N_JOINTS] = [
+/// Estimated envelopes (x, y, z edge lengths in m, link frame, centred on the link's default centre of
+/// mass): the default inertias are solid boxes over them, and the URDF's shapes are these boxes.
+pub const LINK_ENVELOPES: [[f64; 3]; N_JOINTS] = [
     [0.40, 0.35, 0.45], // J1 turret
     [0.14, 0.20, 0.75], // upper arm, along z
     [0.30, 0.22, 0.25], // J3 casing with the J4 motor
@@ -300,22 +301,27 @@ pub struct ParamSpec {
     pub min: Option<f64>,
 }
 
-const SRC_GEOMETRY: &str =
-    "exact: ROS-Industrial fanuc_m6ib_support (m6ib_macro.xacro), reproduces the paper's Tables 2-5";
-const SRC_LIMITS: &str = "FANUC maintenance manual B-81545EN/01 (via AM100iB.md)";
-const SRC_MASS: &str = "estimate: AM100iB.md magnitudes (moving masses of ~135 kg robot); gives ~400 N.m on J2 \
-     and ~90 N.m on J3 with the arm stretched and 6 kg at the flange, as AM100iB.md expects";
-const SRC_COM: &str = "estimate: link envelope centre; J3 casing COM behind the J3 axis (J4 motor as \
-     counterweight) to meet the static torques of AM100iB.md";
-const SRC_INERTIA: &str = "estimate: solid box of the link's mass over its rough envelope (see LINK_ENVELOPES)";
-const SRC_RATIO: &str = "estimate: max joint speed and a ~4000 rpm servo (AM100iB.md)";
-const SRC_ROTOR: &str = "estimate: AM100iB.md (FANUC alpha-iS class servos)";
+const SRC_GEOMETRY: &str = "exact: ROS-Industrial fanuc_m6ib_support (m6ib_macro.xacro); reproduces the paper's four \
+     forward-kinematics tests (Tables 2-5) to 0.0005 mm";
+const SRC_LIMITS: &str =
+    "FANUC ARC Mate 100iB / M-6iB maintenance manual B-81545EN/01, as in ROS-Industrial fanuc_m6ib_support";
+const SRC_MASS: &str = "estimate (FANUC publishes no masses): the ~135 kg robot split into moving links (turret 35, \
+     upper arm 25, J3 casing with J4 motor 20, forearm 10, wrist 3, flange 0.5 kg) and the fixed base; the stretched arm \
+     with 6 kg at the flange then needs ~395 N.m on J2 and ~89 N.m on J3";
+const SRC_COM: &str = "estimate: centre of the link's rough envelope (table Link envelopes of the FMU documentation); \
+     the J3 casing's centre of mass behind the J3 axis, the J4 motor acting as counterweight";
+const SRC_INERTIA: &str =
+    "estimate: solid box of the link's mass over its rough envelope (table Link envelopes of the FMU \
+     documentation)";
+const SRC_RATIO: &str =
+    "estimate: the ratio that lets a ~4000 rpm servo reach the joint's maximum speed (FANUC publishes no ratios)";
+const SRC_ROTOR: &str = "estimate: rotor inertia of FANUC alpha-iS class servos of this size";
 const SRC_VISCOUS: &str = "estimate: ~5 % of the servo's rated torque (J1-J3 ~8 N.m, J4-J6 ~1.5 N.m) lost at 4000 rpm";
 const SRC_COULOMB: &str = "estimate: ~4 % of the servo's rated torque (J1-J3 ~8 N.m, J4-J6 ~1.5 N.m)";
 const SRC_COULOMB_SPEED: &str =
     "choice: 10 rad/s (~95 rpm, 2 % of top speed) keeps the friction smooth enough for the default step";
 const SRC_TORQUE_CONSTANT: &str = "estimate: the winding is chosen so that the back-EMF at top speed fits the amplifier's DC bus \
-     (~300 V for FANUC's 200 V class): ~4000 rpm = 420 rad/s on every axis (AM100iB.md ratios and max speeds) with ~50 V left \
+     (~300 V for FANUC's 200 V class): ~4000 rpm = 420 rad/s on every axis (the estimated ratios times the max speeds) with ~50 V left \
      for R i gives Ke ~ 250 V / 420 rad/s ~ 0.6 V.s/rad, the same for the alpha-iS 8 class (J1-J3) and beta/alpha-iS 1-2 class \
      (J4-J6) motors; Kt = Ke in SI for an ideal machine";
 const SRC_RESISTANCE: &str = "estimate: copper loss at the rated torque of a few % of the rated output: J1-J3 (alpha-iS 8 class, \

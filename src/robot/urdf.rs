@@ -14,14 +14,49 @@
 //!   `damping = N^2 viscous`, `friction = N coulomb`. The transmissions carry the gear
 //!   ratio as `mechanicalReduction`; the rotor inertia `Jm`, which URDF cannot express,
 //!   is given as `<motorInertia>` of each actuator (MuJoCo's `armature` is `N^2 Jm`).
-//! - No torque limit is modelled: `effort` is 0 (the URDF schema requires the attribute).
+//! - Shapes: each link's visual and collision shape is the box of its estimated envelope
+//!   ([`LINK_ENVELOPES`], the boxes its default inertia is computed from), centred on the
+//!   link's default centre of mass; `base_link` gets a pedestal from the base plate up to
+//!   the turret. Rough boxes, not the robot's outline: enough to see a motion and to check
+//!   gross collisions.
+//! - `effort` is [`effort_limit`]: an estimate until the drives have peak-torque parameters.
 
 use serde::{Deserialize, Serialize};
 
 use super::joints::JOINT_AXES;
 use super::kinematics::{wpr_from_rotation, FLANGE_ROTATION};
-use super::params::{Inertial, RobotParams};
+use super::params::{Inertial, RobotParams, LINK_ENVELOPES};
 use super::{Vec3, N_JOINTS};
+
+/// Height of the WORLD origin (the J2 axis height) above the base plate (m).
+pub const BASE_PLATE_DEPTH: f64 = 0.450;
+
+/// Estimated rated (continuous) torque of each axis's servo (N.m): FANUC alpha-iS 8 class
+/// on J1-J3, beta/alpha-iS 1-2 class on J4-J6; the same figures as the friction estimates.
+const RATED_MOTOR_TORQUE: [f64; N_JOINTS] = [8.0, 8.0, 8.0, 1.5, 1.5, 1.5];
+
+/// The URDF `effort` limit of joint `i` (0-based), N.m at the joint: the estimated rated
+/// motor torque times the gear ratio. The servos' peak torque is higher, so this is
+/// conservative. The one place to change when the drives get peak-torque parameters.
+pub fn effort_limit(params: &RobotParams, i: usize) -> f64 {
+    RATED_MOTOR_TORQUE[i] * params.drives[i].ratio
+}
+
+/// The box of link `i` (0-based): its centre in the link frame and its edge lengths (m).
+pub fn link_box(i: usize) -> (Vec3, Vec3) {
+    (RobotParams::default().links[i].com, Vec3::from(LINK_ENVELOPES[i]))
+}
+
+/// The pedestal of `base_link`: from the base plate up to the bottom of the turret's box,
+/// with the turret's footprint, centred on the J1 axis.
+pub fn base_box() -> (Vec3, Vec3) {
+    let (turret_centre, turret) = link_box(0);
+    // Rounded to the nanometre, so that the URDF shows 0.075 rather than 0.07500000000000001.
+    let nm = |x: f64| (x * 1e9).round() / 1e9;
+    let bottom = nm(turret_centre.z - turret.z / 2.0);
+    let height = nm(bottom + BASE_PLATE_DEPTH);
+    (Vec3::new(0.0, 0.0, nm(bottom - height / 2.0)), Vec3::new(turret.x, turret.y, height))
+}
 
 #[derive(Debug, Serialize, Deserialize, PartialEq)]
 #[serde(rename = "robot")]
@@ -42,6 +77,49 @@ pub struct Link {
     pub name: String,
     #[serde(skip_serializing_if = "Option::is_none", default)]
     pub inertial: Option<UrdfInertial>,
+    #[serde(skip_serializing_if = "Option::is_none", default)]
+    pub visual: Option<Visual>,
+    #[serde(skip_serializing_if = "Option::is_none", default)]
+    pub collision: Option<Collision>,
+}
+
+#[derive(Debug, Serialize, Deserialize, PartialEq)]
+pub struct Visual {
+    pub origin: Origin,
+    pub geometry: Geometry,
+    pub material: Material,
+}
+
+#[derive(Debug, Serialize, Deserialize, PartialEq)]
+pub struct Collision {
+    pub origin: Origin,
+    pub geometry: Geometry,
+}
+
+#[derive(Debug, Serialize, Deserialize, PartialEq)]
+pub struct Geometry {
+    #[serde(rename = "box")]
+    pub cuboid: BoxShape,
+}
+
+#[derive(Debug, Serialize, Deserialize, PartialEq)]
+pub struct BoxShape {
+    /// Edge lengths x, y, z (m).
+    #[serde(rename = "@size")]
+    pub size: String,
+}
+
+#[derive(Debug, Serialize, Deserialize, PartialEq)]
+pub struct Material {
+    #[serde(rename = "@name")]
+    pub name: String,
+    pub color: Color,
+}
+
+#[derive(Debug, Serialize, Deserialize, PartialEq)]
+pub struct Color {
+    #[serde(rename = "@rgba")]
+    pub rgba: String,
 }
 
 #[derive(Debug, Serialize, Deserialize, PartialEq)]
@@ -175,6 +253,28 @@ fn inertial(i: &Inertial) -> UrdfInertial {
     }
 }
 
+/// FANUC yellow for the arm, dark grey for the pedestal and the flange.
+const YELLOW: (&str, &str) = ("fanuc_yellow", "0.96 0.78 0.0 1");
+const GREY: (&str, &str) = ("dark_grey", "0.25 0.25 0.25 1");
+
+/// A link's visual and collision shape: the box `(centre, size)`.
+fn shapes((centre, size): (Vec3, Vec3), (material, rgba): (&str, &str)) -> (Option<Visual>, Option<Collision>) {
+    let geometry = || Geometry { cuboid: BoxShape { size: xyz(&size) } };
+    let at = || origin(&centre, &Vec3::zeros());
+    (
+        Some(Visual {
+            origin: at(),
+            geometry: geometry(),
+            material: Material { name: material.into(), color: Color { rgba: rgba.into() } },
+        }),
+        Some(Collision { origin: at(), geometry: geometry() }),
+    )
+}
+
+fn bare(name: &str, inertial: Option<UrdfInertial>) -> Link {
+    Link { name: name.into(), inertial, visual: None, collision: None }
+}
+
 fn fixed(name: &str, parent: &str, child: &str, at: Origin) -> Joint {
     Joint {
         name: name.into(),
@@ -191,11 +291,13 @@ fn fixed(name: &str, parent: &str, child: &str, at: Origin) -> Joint {
 /// The URDF description of `params` as a data structure.
 pub fn urdf_model(params: &RobotParams) -> Urdf {
     let link_name = |i: usize| if i == 0 { "base_link".to_string() } else { format!("link_{i}") };
-    let mut links = vec![Link { name: link_name(0), inertial: None }];
+    let (visual, collision) = shapes(base_box(), GREY);
+    let mut links = vec![Link { name: link_name(0), inertial: None, visual, collision }];
     let mut joints = Vec::new();
     let mut transmissions = Vec::new();
     for i in 0..N_JOINTS {
-        links.push(Link { name: link_name(i + 1), inertial: Some(inertial(&params.links[i])) });
+        let (visual, collision) = shapes(link_box(i), if i == N_JOINTS - 1 { GREY } else { YELLOW });
+        links.push(Link { name: link_name(i + 1), inertial: Some(inertial(&params.links[i])), visual, collision });
         let lim = &params.limits[i];
         let (lower, upper) = if i == 2 {
             (params.limits[1].lower + lim.lower, params.limits[1].upper + lim.upper)
@@ -210,7 +312,7 @@ pub fn urdf_model(params: &RobotParams) -> Urdf {
             parent: LinkRef { link: link_name(i) },
             child: LinkRef { link: link_name(i + 1) },
             axis: Some(XyzAxis { xyz: xyz(&JOINT_AXES[i].unit_vector()) }),
-            limit: Some(Limit { lower, upper, effort: 0.0, velocity: lim.max_speed }),
+            limit: Some(Limit { lower, upper, effort: effort_limit(params, i), velocity: lim.max_speed }),
             dynamics: Some(Dynamics { damping: d.ratio * d.ratio * d.viscous, friction: d.ratio * d.coulomb }),
         });
         transmissions.push(Transmission {
@@ -229,20 +331,23 @@ pub fn urdf_model(params: &RobotParams) -> Urdf {
     }
     // URDF rpy is R = Rz(yaw) Ry(pitch) Rx(roll) about fixed axes: the same as Fanuc W, P, R.
     let flange_rpy = wpr_from_rotation(&FLANGE_ROTATION);
-    links.push(Link { name: "flange".into(), inertial: None });
+    links.push(bare("flange", None));
     joints.push(fixed("link_6-flange", "link_6", "flange", origin(&Vec3::zeros(), &flange_rpy)));
     if params.payload.mass > 0.0 {
-        links.push(Link { name: "payload".into(), inertial: Some(inertial(&params.payload)) });
+        links.push(bare("payload", Some(inertial(&params.payload))));
         joints.push(fixed("flange-payload", "flange", "payload", origin(&Vec3::zeros(), &Vec3::zeros())));
     }
-    links.push(Link { name: "tool0".into(), inertial: None });
+    links.push(bare("tool0", None));
     joints.push(fixed("flange-tool0", "flange", "tool0", origin(&params.tool.offset, &params.tool.wpr)));
     Urdf { name: "fanuc_am100ib".into(), links, joints, transmissions }
 }
 
-/// The URDF text of `params`.
+/// The URDF text of `params`, indented by two spaces per level.
 pub fn to_urdf(params: &RobotParams) -> String {
-    let body = quick_xml::se::to_string(&urdf_model(params)).expect("URDF structures always serialize");
+    let mut body = String::new();
+    let mut serializer = quick_xml::se::Serializer::new(&mut body);
+    serializer.indent(' ', 2);
+    urdf_model(params).serialize(serializer).expect("URDF structures always serialize");
     format!("<?xml version=\"1.0\"?>\n{body}\n")
 }
 
@@ -287,6 +392,47 @@ mod tests {
         }
         let payload = back.links.iter().find(|l| l.name == "payload").unwrap();
         assert_eq!(payload.inertial.as_ref().unwrap().mass.value, 4.0);
+    }
+
+    #[test]
+    fn shapes_are_the_boxes_of_the_default_inertias() {
+        let p = RobotParams::default();
+        let urdf = urdf_model(&p);
+        for i in 0..N_JOINTS {
+            let link = urdf.links.iter().find(|l| l.name == format!("link_{}", i + 1)).unwrap();
+            let visual = link.visual.as_ref().unwrap();
+            let size = parse_vec(&visual.geometry.cuboid.size);
+            assert_eq!(Inertia::solid_box(p.links[i].mass, size.into()), p.links[i].inertia, "link {}", i + 1);
+            assert_eq!(parse_vec(&visual.origin.xyz), p.links[i].com);
+            let collision = link.collision.as_ref().unwrap();
+            assert_eq!((&collision.origin, &collision.geometry), (&visual.origin, &visual.geometry));
+        }
+        // The pedestal stands on the base plate and reaches the turret's box.
+        let (centre, size) = base_box();
+        let (turret_centre, turret) = link_box(0);
+        assert!((centre.z - size.z / 2.0 + BASE_PLATE_DEPTH).abs() < 1e-15);
+        assert!((centre.z + size.z / 2.0 - (turret_centre.z - turret.z / 2.0)).abs() < 1e-15);
+    }
+
+    #[test]
+    fn effort_limits_exceed_the_static_load_of_the_stretched_arm() {
+        // ~395 N.m on J2 and ~89 N.m on J3 with 6 kg (tests/dynamics_laws.rs): an effort limit
+        // below that would make a tool that enforces it drop the arm.
+        let p = RobotParams::default();
+        let urdf = urdf_model(&p);
+        let effort: Vec<f64> = urdf.joints.iter().filter_map(|j| j.limit.as_ref()).map(|l| l.effort).collect();
+        assert_eq!(effort.len(), N_JOINTS);
+        assert!(effort[1] > 2.0 * 395.0 && effort[2] > 2.0 * 89.0, "{effort:?}");
+        assert!(effort.iter().all(|&e| e > 0.0));
+        assert_eq!(effort[5], effort_limit(&p, 5));
+    }
+
+    #[test]
+    fn urdf_text_has_one_element_per_line() {
+        let text = to_urdf(&RobotParams::default());
+        assert!(text.lines().count() > 100, "{} lines", text.lines().count());
+        assert!(text.lines().all(|l| l.len() < 160), "a line is longer than 160 characters");
+        assert!(text.contains("\n  <link name=\"base_link\">"));
     }
 
     #[test]

@@ -14,11 +14,14 @@ Fixtures for any test module here:
 - make_slave:         make_slave(instance_name="...") -> FMU2Slave, instantiated;
                       every slave made is terminated (if initialized) and freed at teardown
 - fmu_binary:         path of binaries/linux64/<modelIdentifier>.so in the extracted FMU
+- urdf_text:          the URDF the robot FMU ships (resources/FanucAM100iB.urdf)
+- start:              {name: start value} of every Real parameter of the robot FMU
 - controller_fmu_path, controller_model_description, controller_unzipped,
   controller_binary:  the same for the controller FMU
 """
 import os
 import pathlib
+import zipfile
 
 import pytest
 from fmpy import extract, read_model_description
@@ -83,6 +86,18 @@ def variables(model_description):
 @pytest.fixture(scope="session")
 def vr(variables):
     return {name: v.valueReference for name, v in variables.items()}
+
+
+@pytest.fixture(scope="session")
+def urdf_text(fmu_path):
+    with zipfile.ZipFile(fmu_path) as z:
+        return z.read("resources/FanucAM100iB.urdf").decode()
+
+
+@pytest.fixture(scope="session")
+def start(variables):
+    """Start values of every Real parameter of the FMU, by name."""
+    return {n: float(v.start) for n, v in variables.items() if v.causality == "parameter" and v.type == "Real"}
 
 
 @pytest.fixture(scope="session")

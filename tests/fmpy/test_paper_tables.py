@@ -1,7 +1,7 @@
 """The paper's four forward-kinematics tests (Tables 2-5) through FMPy.
 
 tests/data/validation-tables.csv has, per test, the printed inputs, the corrected inputs
-(two sign typos, see shared/reference/AM100iB.md) and the TCP the teach pendant showed
+(two sign typos, see docs/validation.md) and the TCP the teach pendant showed
 (mm, WORLD). The FMU reports tcp.x/y/z in m at the start angles once initialized.
 """
 import math

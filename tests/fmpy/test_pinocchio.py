@@ -20,7 +20,6 @@ joint_3 is the physical theta3. Hard stops are off so the limits never matter.
 import io
 import math
 import xml.etree.ElementTree as ET
-import zipfile
 
 import numpy as np
 import pytest
@@ -29,7 +28,6 @@ from helpers import AXES, close, get, initialize, joint, new_slave
 
 pin = pytest.importorskip("pinocchio")
 
-URDF_IN_FMU = "resources/FanucAM100iB.urdf"
 N_STATES = 20
 RTOL = 1e-9
 # Seed fixed so that a failure reproduces.
@@ -58,18 +56,6 @@ def rel_err(got, want):
     """Largest component error relative to the largest component of `want`."""
     got, want = np.asarray(got), np.asarray(want)
     return float(np.max(np.abs(got - want)) / max(np.max(np.abs(want)), 1e-300))
-
-
-@pytest.fixture(scope="module")
-def urdf_text(fmu_path):
-    with zipfile.ZipFile(fmu_path) as z:
-        return z.read(URDF_IN_FMU).decode()
-
-
-@pytest.fixture(scope="module")
-def start(variables):
-    """Start values of every Real parameter of the FMU, by name."""
-    return {n: float(v.start) for n, v in variables.items() if v.causality == "parameter" and v.type == "Real"}
 
 
 def transmissions(urdf_text):

@@ -1,46 +1,175 @@
-//! `documentation/index.html` of the FMU, rendered from the variable table: what
-//! the FMU is, its conventions, every variable with unit, causality and
-//! description (parameters' descriptions carry their source), and how to use it
-//! from FMPy.
+//! `documentation/index.html` of the FMU, rendered from the variable table plus the
+//! model's own text ([`DocText`]): a table of contents, an overview, the model's sections
+//! (for the robot: the drawing of its zero pose, the Denavit-Hartenberg table, the equations
+//! and limitations of `docs/model.md`, the link envelopes), the conventions, every variable
+//! with unit, causality and description (parameters' descriptions carry their source), and
+//! how to use the FMU from FMPy.
 
 use fanuc_am100ib::fmi2::FmuModel;
 use fanuc_am100ib::model_description::{sorted_variables, variability_str, xml_double};
+use fanuc_am100ib::robot::kinematics::DH_TABLE;
+use fanuc_am100ib::robot::params::LINK_ENVELOPES;
+use fanuc_am100ib::robot::urdf::{effort_limit, link_box};
+use fanuc_am100ib::robot::{RobotParams, N_JOINTS};
 use fanuc_am100ib::variables::{Causality, Start, Variable};
+
+use crate::drawing::zero_pose_svg;
+use crate::markdown;
+
+/// One section of the page: its anchor, heading and HTML body (without the heading).
+#[derive(Debug, Clone)]
+pub struct Section {
+    pub id: String,
+    pub title: String,
+    pub html: String,
+}
 
 /// What the documentation of one FMU says beyond its variable table: the rest of
 /// the page is generic over the model.
-#[derive(Debug, Clone, Copy)]
+#[derive(Debug, Clone)]
 pub struct DocText {
     /// HTML sentence(s) after the model identifier and binary: the resources.
-    pub resources: &'static str,
-    /// The "Conventions" section (HTML, with its heading).
-    pub conventions: &'static str,
+    pub resources: String,
+    /// HTML paragraph(s) at the top of the overview: what the FMU is for.
+    pub overview: String,
+    /// The model's own sections, between the overview and the conventions.
+    pub sections: Vec<Section>,
+    /// The "Conventions" section (HTML list, without its heading).
+    pub conventions: String,
     /// The comment of the FMPy example, on what its zero inputs do (`#` lines).
-    pub example_comment: &'static str,
+    pub example_comment: String,
 }
 
+/// `docs/model.md`: the equations and the limitations, one section per `##` heading.
+const MODEL_MD: &str = include_str!("../../docs/model.md");
+
 /// The robot FMU's text.
-pub const ROBOT: DocText = DocText {
-    resources: "The robot's URDF (geometry and the default inertial parameters) is in \
-                <code>resources/{id}.urdf</code>.",
-    conventions: CONVENTIONS,
-    example_comment: "# Input table: a time column plus one column per input. Here every input is held\n\
-                      # at zero (no motor torque) from the start to the stop time of the default\n\
-                      # experiment, so the arm moves under gravity alone.",
-};
+pub fn robot() -> DocText {
+    let params = RobotParams::default();
+    let mut sections = vec![
+        Section {
+            id: "zero-pose".into(),
+            title: "The robot in its zero pose".into(),
+            html: format!(
+                "<p>Drawn from the parameter table (joint origins, joint axes, the link boxes of the \
+                 URDF). All controller angles zero: upper arm vertical, forearm horizontal, wrist \
+                 straight, flange facing +x. Every link frame is parallel to WORLD in this pose; each \
+                 joint turns about the signed axis shown (purple).</p>\n<figure>{}</figure>\n",
+                zero_pose_svg(&params)
+            ),
+        },
+        Section { id: "dh-table".into(), title: "Denavit-Hartenberg table".into(), html: dh_table_html() },
+    ];
+    sections.extend(markdown::sections(MODEL_MD));
+    sections.push(Section {
+        id: "link-envelopes".into(),
+        title: "Link envelopes".into(),
+        html: envelopes_html(&params),
+    });
+    DocText {
+        resources: "The robot's URDF (geometry, box shapes of the links, the default inertial parameters, \
+                    limits and transmissions) is in <code>resources/{id}.urdf</code>."
+            .into(),
+        overview: ROBOT_OVERVIEW.into(),
+        sections,
+        conventions: CONVENTIONS.into(),
+        example_comment: "# Input table: a time column plus one column per input. Here every input is held\n\
+                          # at zero (no motor torque) from the start to the stop time of the default\n\
+                          # experiment, so the arm moves under gravity alone."
+            .into(),
+    }
+}
 
 /// The controller FMU's text.
-pub const CONTROLLER: DocText = DocText {
-    resources: "It has no resources: its internal robot model (inverse dynamics, gear ratios, \
-                rotor inertias, friction, joint limits and maximum speeds) is the robot FMU's with \
-                its default parameters (<code>RobotParams::default()</code>); the robot's \
-                parameters cannot be changed in the controller yet.",
-    conventions: CONTROLLER_CONVENTIONS,
-    example_comment: "# Input table: a time column plus one column per input. Here the measured angles\n\
-                      # and speeds are held at zero: the torques the controller commands to a robot\n\
-                      # that stays in the zero pose. In a closed loop, set joint[i].angle/speed from\n\
-                      # the robot FMU's outputs before every step and give drive[i].torque to the robot.",
-};
+pub fn controller() -> DocText {
+    DocText {
+        resources: "It has no resources: its internal robot model (inverse dynamics, gear ratios, \
+                    rotor inertias, friction, joint limits and maximum speeds) is the robot FMU's with \
+                    its default parameters (<code>RobotParams::default()</code>); the robot's \
+                    parameters cannot be changed in the controller yet."
+            .into(),
+        overview: CONTROLLER_OVERVIEW.into(),
+        sections: Vec::new(),
+        conventions: CONTROLLER_CONVENTIONS.into(),
+        example_comment: "# Input table: a time column plus one column per input. Here the measured angles\n\
+                          # and speeds are held at zero: the torques the controller commands to a robot\n\
+                          # that stays in the zero pose. In a closed loop, set joint[i].angle/speed from\n\
+                          # the robot FMU's outputs before every step and give drive[i].torque to the robot."
+            .into(),
+    }
+}
+
+/// The DH table of the kinematics, in the paper's notation, from `DH_TABLE`.
+fn dh_table_html() -> String {
+    let mut h = String::from(
+        "<p>In the notation of the paper <i>Forward kinematics and numerical model of a Fanuc AM100iB \
+         robot</i>: <code>T(i-1, i) = Rot(z, q_i) Trans(z, lambda_i) Trans(x, l_i) Rot(x, alpha_i)</code>, \
+         with physical angles <code>q_i</code> (<code>q3 = J2 + J3</code>). Frame 6 is the flange frame. \
+         A unit test checks that these rows give the flange pose of the chain the dynamics use.</p>\n\
+         <table>\n<tr><th>i</th><th>joint angle</th><th>lambda_i (m)</th><th>l_i (m)</th><th>alpha_i (deg)</th></tr>\n",
+    );
+    for (i, row) in DH_TABLE.iter().enumerate() {
+        let n = i + 1;
+        let angle = match (i, row.angle_offset.to_degrees().round()) {
+            (2, _) => "q3 = J2 + J3".to_string(),
+            (_, o) if o == 0.0 => format!("q{n}"),
+            (_, o) => format!("q{n} {} {} deg", if o < 0.0 { "-" } else { "+" }, o.abs()),
+        };
+        h.push_str(&format!(
+            "<tr><td>{n}</td><td>{angle}</td><td>{}</td><td>{}</td><td>{}</td></tr>\n",
+            xml_double(row.lambda),
+            xml_double(row.l),
+            xml_double(row.alpha.to_degrees().round())
+        ));
+    }
+    h.push_str("</table>\n");
+    h
+}
+
+/// The boxes of the default inertias and the URDF shapes, and the URDF effort limits.
+fn envelopes_html(params: &RobotParams) -> String {
+    let mut h = String::from(
+        "<p>The rough box of each link, edge lengths along its frame's axes, centred on its default \
+         centre of mass: the default inertia of a link is that of a solid box of its mass over this \
+         envelope, and the URDF's visual and collision shapes are these boxes. The URDF's effort limit \
+         is an estimate (the rated torque of the axis's servo, ~8 N.m on J1-J3 and ~1.5 N.m on J4-J6, \
+         times the gear ratio) until the drives have peak-torque parameters.</p>\n<table>\n\
+         <tr><th>link</th><th>x (m)</th><th>y (m)</th><th>z (m)</th><th>centre in the link frame (m)</th>\
+         <th>URDF effort limit of its joint (N.m)</th></tr>\n",
+    );
+    for (i, e) in LINK_ENVELOPES.iter().enumerate().take(N_JOINTS) {
+        let (c, _) = link_box(i);
+        h.push_str(&format!(
+            "<tr><td>{}</td><td>{}</td><td>{}</td><td>{}</td><td>({}, {}, {})</td><td>{}</td></tr>\n",
+            i + 1,
+            xml_double(e[0]),
+            xml_double(e[1]),
+            xml_double(e[2]),
+            xml_double(c.x),
+            xml_double(c.y),
+            xml_double(c.z),
+            xml_double(effort_limit(params, i))
+        ));
+    }
+    h.push_str("</table>\n");
+    h
+}
+
+const ROBOT_OVERVIEW: &str = "<p>A model of the Fanuc AM100iB (ARC Mate 100iB, also sold as M-6iB), the \
+six-axis arc-welding robot of the paper <i>Forward kinematics and numerical model of a Fanuc AM100iB \
+robot</i>, as an FMI 2.0 co-simulation FMU. As in the paper's Simulink block, the inputs are the driving \
+torques on the six motor shafts and a friction torque added to each; the outputs are the joints' \
+angles, speeds and accelerations, the loading torques of the members and of the motor shafts, the motor \
+speeds, currents and voltages, the tool centre point (TCP) and the energy books. The geometry is exact: \
+it reproduces the paper's four forward-kinematics tests on the real robot to 0.0005 mm. Masses, \
+inertias, gear ratios, friction and motor constants are documented estimates (FANUC publishes none), \
+each a parameter that can be replaced without rebuilding; every parameter's description gives the \
+source of its default.</p>\n";
+
+const CONTROLLER_OVERVIEW: &str = "<p>A computed-torque controller for the Fanuc AM100iB robot FMU: it \
+generates a synchronised quintic point-to-point reference (one of the paper's eleven experiments, or \
+any start and stop pose) and commands the motor torques that make the robot follow it, from the \
+measured joint angles and speeds.</p>\n";
 
 /// Escapes text for HTML element content and attribute values.
 pub fn esc(s: &str) -> String {
@@ -113,7 +242,7 @@ fn variable_table(title: &str, intro: &str, vars: &[&Variable]) -> Option<String
     let mut h = format!(
         "<h2 id=\"{}\">{}</h2>\n<p>{}</p>\n<table>\n<tr><th>name</th><th>vr</th><th>type</th>\
          <th>variability</th><th>unit</th><th>start</th><th>min .. max</th><th>description</th></tr>\n",
-        esc(&title.to_lowercase().replace(' ', "-")),
+        esc(&anchor(title)),
         esc(title),
         intro
     );
@@ -159,36 +288,11 @@ print(result[-1])  # SI units
     )
 }
 
-/// The whole `index.html`.
-pub fn index_html<M: FmuModel>(text: &DocText) -> String {
-    let variables = sorted_variables::<M>();
-    let pick =
-        |cs: &[Causality]| -> Vec<&Variable> { variables.iter().filter(|v| cs.contains(&v.causality)).collect() };
-    let (start, stop, step) = M::default_experiment();
-    let mut h = String::new();
-    h.push_str(&format!(
-        "<!DOCTYPE html>\n<html lang=\"en\">\n<head>\n<meta charset=\"utf-8\">\n<title>{name}</title>\n<style>\n\
-         body {{ font-family: sans-serif; max-width: 72em; margin: 1em auto; padding: 0 1em; }}\n\
-         table {{ border-collapse: collapse; margin-bottom: 1.5em; }}\n\
-         th, td {{ border: 1px solid #bbb; padding: 0.2em 0.5em; text-align: left; vertical-align: top; }}\n\
-         th {{ background: #eee; }}\npre {{ background: #f6f6f6; padding: 0.8em; overflow-x: auto; }}\n\
-         </style>\n</head>\n<body>\n<h1>{name}</h1>\n<p>{desc}</p>\n",
-        name = esc(M::MODEL_NAME),
-        desc = esc(M::DESCRIPTION)
-    ));
-    h.push_str(&format!(
-        "<p>FMI 2.0 co-simulation FMU, model identifier <code>{id}</code>, \
-         binary <code>binaries/linux64/{id}.so</code>. {resources} Default experiment: \
-         start {start} s, stop {stop} s, communication step {step} s; the FMU accepts any \
-         communication step size.</p>\n",
-        id = esc(M::MODEL_IDENTIFIER),
-        resources = text.resources.replace("{id}", &esc(M::MODEL_IDENTIFIER)),
-        start = xml_double(start),
-        stop = xml_double(stop),
-        step = xml_double(step)
-    ));
-    h.push_str(text.conventions);
-    let sections = [
+/// The variable tables: title, introduction and variables of each.
+fn variable_sections<'a>(
+    pick: &dyn Fn(&[Causality]) -> Vec<&'a Variable>,
+) -> Vec<(&'static str, &'static str, Vec<&'a Variable>)> {
+    vec![
         ("Inputs", "Set by the master before every step.", pick(&[Causality::Input])),
         ("Outputs", "Valid after initialization and after every step.", pick(&[Causality::Output])),
         (
@@ -204,11 +308,68 @@ pub fn index_html<M: FmuModel>(text: &DocText) -> String {
             pick(&[Causality::CalculatedParameter]),
         ),
         ("Other variables", "Local and independent variables.", pick(&[Causality::Local, Causality::Independent])),
-    ];
-    for (title, intro, vars) in &sections {
-        if let Some(t) = variable_table(title, intro, vars) {
-            h.push_str(&t);
-        }
+    ]
+}
+
+fn anchor(title: &str) -> String {
+    title.to_lowercase().replace(' ', "-")
+}
+
+/// The whole `index.html`.
+pub fn index_html<M: FmuModel>(text: &DocText) -> String {
+    let variables = sorted_variables::<M>();
+    let pick =
+        |cs: &[Causality]| -> Vec<&Variable> { variables.iter().filter(|v| cs.contains(&v.causality)).collect() };
+    let (start, stop, step) = M::default_experiment();
+    let mut h = String::new();
+    h.push_str(&format!(
+        "<!DOCTYPE html>\n<html lang=\"en\">\n<head>\n<meta charset=\"utf-8\">\n<title>{name}</title>\n<style>\n\
+         body {{ font-family: sans-serif; max-width: 72em; margin: 1em auto; padding: 0 1em; }}\n\
+         table {{ border-collapse: collapse; margin-bottom: 1.5em; }}\n\
+         th, td {{ border: 1px solid #bbb; padding: 0.2em 0.5em; text-align: left; vertical-align: top; }}\n\
+         th {{ background: #eee; }}\npre {{ background: #f6f6f6; padding: 0.8em; overflow-x: auto; }}\n\
+         nav ol {{ columns: 2; }}\nfigure {{ margin: 0; overflow-x: auto; }}\n\
+         </style>\n</head>\n<body>\n<h1>{name}</h1>\n<p>{desc}</p>\n",
+        name = esc(M::MODEL_NAME),
+        desc = esc(M::DESCRIPTION)
+    ));
+    let (tables, toc_tables): (Vec<String>, Vec<(String, String)>) = variable_sections(&pick)
+        .into_iter()
+        .filter_map(|(title, intro, vars)| {
+            variable_table(title, intro, &vars).map(|t| (t, (anchor(title), title.to_string())))
+        })
+        .unzip();
+    let mut toc = vec![("overview".to_string(), "Overview".to_string())];
+    toc.extend(text.sections.iter().map(|s| (s.id.clone(), s.title.clone())));
+    toc.push(("conventions".into(), "Conventions".into()));
+    toc.extend(toc_tables);
+    toc.push(("units".into(), "Units".into()));
+    toc.push(("fmpy".into(), "Using the FMU from FMPy".into()));
+    h.push_str("<nav>\n<h2>Contents</h2>\n<ol>\n");
+    for (id, title) in &toc {
+        h.push_str(&format!("<li><a href=\"#{}\">{}</a></li>\n", esc(id), esc(title)));
+    }
+    h.push_str("</ol>\n</nav>\n");
+    h.push_str("<h2 id=\"overview\">Overview</h2>\n");
+    h.push_str(&text.overview);
+    h.push_str(&format!(
+        "<p>FMI 2.0 co-simulation FMU, model identifier <code>{id}</code>, \
+         binary <code>binaries/linux64/{id}.so</code>. {resources} Default experiment: \
+         start {start} s, stop {stop} s, communication step {step} s; the FMU accepts any \
+         communication step size.</p>\n",
+        id = esc(M::MODEL_IDENTIFIER),
+        resources = text.resources.replace("{id}", &esc(M::MODEL_IDENTIFIER)),
+        start = xml_double(start),
+        stop = xml_double(stop),
+        step = xml_double(step)
+    ));
+    for section in &text.sections {
+        h.push_str(&format!("<h2 id=\"{}\">{}</h2>\n{}", esc(&section.id), esc(&section.title), section.html));
+    }
+    h.push_str("<h2 id=\"conventions\">Conventions</h2>\n");
+    h.push_str(&text.conventions);
+    for t in &tables {
+        h.push_str(t);
     }
     h.push_str(&units_table(&variables));
     h.push_str(
@@ -255,8 +416,7 @@ fn units_table(variables: &[Variable]) -> String {
     h
 }
 
-const CONVENTIONS: &str = r#"<h2 id="conventions">Conventions</h2>
-<ul>
+const CONVENTIONS: &str = r#"<ul>
 <li><b>Joint angles</b> are given in the controller's (teach pendant's) convention, as in the
 paper's tables: J3 is the forearm angle relative to the horizontal, not relative to the upper
 arm. The physical angle of the J3 axis is <code>theta3 = J2 + J3</code>; the J3 motor and gear
@@ -275,8 +435,7 @@ displayed in degrees and lengths in millimetres.</li>
 </ul>
 "#;
 
-const CONTROLLER_CONVENTIONS: &str = r#"<h2 id="conventions">Conventions</h2>
-<ul>
+const CONTROLLER_CONVENTIONS: &str = r#"<ul>
 <li><b>Joint angles</b> (inputs, references, tracking errors, trajectory start and stop) are
 in the controller's convention, as the robot FMU outputs them and as in the paper's tables: J3
 is the forearm angle relative to the horizontal. The control law works on the physical axes

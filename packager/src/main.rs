@@ -14,6 +14,8 @@
 
 mod archive;
 mod docs;
+mod drawing;
+mod markdown;
 
 use std::fs;
 use std::path::{Path, PathBuf};
@@ -165,12 +167,12 @@ fn robot_target() -> Target {
     Target {
         committed: COMMITTED_COPY,
         urdf: Some(fanuc_am100ib::robot::urdf::to_urdf(&fanuc_am100ib::robot::params::RobotParams::default())),
-        docs: docs::ROBOT,
+        docs: docs::robot(),
     }
 }
 
 fn controller_target() -> Target {
-    Target { committed: CONTROLLER_COMMITTED_COPY, urdf: None, docs: docs::CONTROLLER }
+    Target { committed: CONTROLLER_COMMITTED_COPY, urdf: None, docs: docs::controller() }
 }
 
 fn main() -> ExitCode {
@@ -298,7 +300,7 @@ mod tests {
     #[test]
     fn controller_documentation_lists_every_variable_and_no_urdf() {
         use fanuc_am100ib::controller_fmu::ControllerFmu;
-        let html = docs::index_html::<ControllerFmu>(&docs::CONTROLLER);
+        let html = docs::index_html::<ControllerFmu>(&docs::controller());
         for v in ControllerFmu::variables() {
             assert!(html.contains(&format!("<code>{}</code>", docs::esc(&v.name))), "{}", v.name);
         }
@@ -320,11 +322,11 @@ mod tests {
 
     #[test]
     fn documentation_lists_every_variable() {
-        let html = docs::index_html::<Dummy>(&docs::ROBOT);
+        let html = docs::index_html::<Dummy>(&docs::robot());
         for v in Dummy::variables() {
             assert!(html.contains(&format!("<code>{}</code>", docs::esc(&v.name))), "{}", v.name);
         }
         assert!(html.contains("theta3 = J2 + J3"));
-        assert!(docs::fmpy_example::<Dummy>(&docs::ROBOT).contains("\"drive[1].torque\""));
+        assert!(docs::fmpy_example::<Dummy>(&docs::robot()).contains("\"drive[1].torque\""));
     }
 }

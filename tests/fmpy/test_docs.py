@@ -1,0 +1,100 @@
+"""What a user reads: the README, docs/, the FMUs' documentation and variable descriptions.
+
+- Nothing points at material a user does not have (the engineers' reference folder, its
+  notes file, source constants); every relative link of the README and docs/ resolves.
+- The FMU documentation has its contents, the zero-pose drawing, the DH table, the equations
+  and the limitations, with every contents entry an anchor of the page.
+- The project has the licence its Cargo.toml declares.
+"""
+import re
+import zipfile
+from html.parser import HTMLParser
+
+import pytest
+
+# Things a clone of the project does not contain, so no user text may name them.
+NOT_SHIPPED = ["shared/reference", "AM100iB.md", "LINK_ENVELOPES", "validation-tables.csv in shared"]
+MARKDOWN_LINK = re.compile(r"\[[^\]]*\]\(([^)\s]+)\)")
+
+
+def user_markdown(repo_root):
+    return [repo_root / "README.md"] + sorted((repo_root / "docs").glob("*.md"))
+
+
+def fmu_documentation(path):
+    with zipfile.ZipFile(path) as z:
+        return z.read("documentation/index.html").decode()
+
+
+def test_user_texts_name_nothing_that_does_not_ship(repo_root, fmu_path, controller_fmu_path, model_description,
+                                                    controller_model_description):
+    texts = {str(p.relative_to(repo_root)): p.read_text() for p in user_markdown(repo_root)}
+    texts["robot FMU documentation"] = fmu_documentation(fmu_path)
+    texts["controller FMU documentation"] = fmu_documentation(controller_fmu_path)
+    for md in (model_description, controller_model_description):
+        for v in md.modelVariables:
+            texts[f"description of {v.name}"] = v.description or ""
+    found = [(where, bad) for where, text in texts.items() for bad in NOT_SHIPPED if bad in text]
+    assert not found, found
+
+
+def test_relative_links_of_the_readme_and_docs_resolve(repo_root):
+    broken = []
+    for page in user_markdown(repo_root):
+        for target in MARKDOWN_LINK.findall(page.read_text()):
+            if "://" in target or target.startswith("#"):
+                continue
+            path = (page.parent / target.split("#")[0]).resolve()
+            if not path.exists():
+                broken.append((str(page.relative_to(repo_root)), target))
+    assert not broken, broken
+
+
+class Anchors(HTMLParser):
+    def __init__(self):
+        super().__init__()
+        self.ids, self.hrefs, self.h2 = set(), [], []
+        self._in_h2 = False
+
+    def handle_starttag(self, tag, attrs):
+        a = dict(attrs)
+        if "id" in a:
+            self.ids.add(a["id"])
+        if tag == "a" and a.get("href", "").startswith("#"):
+            self.hrefs.append(a["href"][1:])
+        self._in_h2 = tag == "h2"
+
+    def handle_data(self, data):
+        if self._in_h2:
+            self.h2.append(data.strip())
+            self._in_h2 = False
+
+
+def test_robot_documentation_has_contents_drawing_dh_table_equations_limitations(fmu_path):
+    html = fmu_documentation(fmu_path)
+    parser = Anchors()
+    parser.feed(html)
+    for heading in ["Contents", "Overview", "The robot in its zero pose", "Denavit-Hartenberg table", "Dynamics",
+                    "Limitations and validity", "Link envelopes", "Conventions", "Parameters", "Outputs"]:
+        assert heading in parser.h2, (heading, parser.h2)
+    missing = [h for h in parser.hrefs if h not in parser.ids]
+    assert not missing, f"contents entries without a section: {missing}"
+    assert len(parser.hrefs) >= 12
+    svg = html[html.index("<svg"):html.index("</svg>")]
+    for label in ["J1 +z", "J2 +y", "J3 -y", "J4 -x", "J5 -y", "J6 -x", "WORLD", "flange"]:
+        assert label in svg, label
+    assert "<td>q3 = J2 + J3</td>" in html and "<td>-0.615</td>" in html
+    assert "(M(theta) + diag(N^2 Jm)) theta_dd" in html
+
+
+def test_license_is_the_one_cargo_declares(repo_root):
+    assert 'license = "MIT"' in (repo_root / "Cargo.toml").read_text()
+    text = (repo_root / "LICENSE").read_text()
+    assert text.startswith("MIT License") and "WITHOUT WARRANTY OF ANY KIND" in text
+
+
+@pytest.mark.parametrize("page", ["robot.md", "validation.md", "experiments.md", "parameters.md", "model.md",
+                                  "replay.md"])
+def test_docs_pages_exist_and_are_linked_from_the_index(repo_root, page):
+    assert (repo_root / "docs" / page).is_file()
+    assert f"({page})" in (repo_root / "docs" / "README.md").read_text()

@@ -26,6 +26,7 @@ from xml.sax.saxutils import quoteattr
 
 HERE = pathlib.Path(__file__).resolve().parent
 sys.path.insert(0, str(HERE.parent / "examples" / "python"))
+import closed_loop  # noqa: E402
 from closed_loop import (ANGLES, DWELL_AFTER, DWELL_BEFORE, ROBOT_OUTPUTS, SPEEDS, STEP,  # noqa: E402
                          TORQUES, FmuController, experiment_poses)
 
@@ -112,12 +113,20 @@ def generate(robot_fmu, controller_fmu, out, no=1, step=STEP, override=1.0,
 
 
 def main(argv=None):
-    p = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
-    p.add_argument("robot_fmu")
-    p.add_argument("controller_fmu")
-    p.add_argument("--experiment", type=int, default=1)
-    p.add_argument("--out", default=str(HERE.parent / "target" / "ssp" / f"{NAME}.ssp"))
+    p = argparse.ArgumentParser(description=__doc__.split("\n\n")[0],
+                                epilog="Then run it: python ssp/run.py [SSP]. build/fmu builds both FMUs.")
+    p.add_argument("robot_fmu", metavar="ROBOT_FMU", help="the robot FMU (target/fmu/FanucAM100iB.fmu)")
+    p.add_argument("controller_fmu", metavar="CONTROLLER_FMU",
+                   help="the controller FMU (target/fmu/FanucAM100iBController.fmu)")
+    p.add_argument("--experiment", type=closed_loop.experiment_number, default=1,
+                   help="the paper's experiment, 1..11 (default 1)")
+    p.add_argument("--out", default=str(HERE.parent / "target" / "ssp" / f"{NAME}.ssp"),
+                   help="the .ssp to write (default target/ssp/RobotWithController.ssp)")
     a = p.parse_args(argv)
+    try:
+        closed_loop.check_fmus(a.robot_fmu, a.controller_fmu)
+    except ValueError as e:
+        p.error(str(e))
     print(generate(a.robot_fmu, a.controller_fmu, a.out, a.experiment))
 
 

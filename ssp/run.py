@@ -65,9 +65,15 @@ def run(path=DEFAULT_SSP):
 
 def main(argv=None):
     p = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
-    p.add_argument("ssp", nargs="?", default=str(DEFAULT_SSP))
-    p.add_argument("--csv")
+    p.add_argument("ssp", metavar="SSP", nargs="?", default=str(DEFAULT_SSP),
+                   help="the system to run (default target/ssp/RobotWithController.ssp)")
+    p.add_argument("--csv", help="also write every recorded variable to this CSV")
     a = p.parse_args(argv)
+    if not pathlib.Path(a.ssp).is_file():
+        p.error(f"{a.ssp} does not exist: write it first with python ssp/generate.py ROBOT_FMU CONTROLLER_FMU "
+                "(build/fmu builds the FMUs into target/fmu/)")
+    if not zipfile.is_zipfile(a.ssp):
+        p.error(f"{a.ssp} is not an SSP file (a zip with SystemStructure.ssd): write one with ssp/generate.py")
     result = run(a.ssp)
     last = result[-1]
     print(f"{a.ssp}: {len(result)} steps to t = {last['time']:.6f} s; final joint angles (deg): "

@@ -20,7 +20,13 @@ Orderings:
   sees zero angles and the robot zero torque (a start transient, see the README, "Experiments").
 
 All angles are controller angles (J3 to the horizontal) in SI units, as the FMUs exchange them.
+
+usage: python examples/python/closed_loop.py ROBOT_FMU [CONTROLLER_FMU] [--experiment N]
+           [--ordering sequential|ssp] [--csv PATH]
+runs one experiment with this master and prints its tracking and final errors (build/demo and
+examples/python/experiment.py add the figure, the 3D replay and the energy summary).
 """
+import argparse
 import csv
 import math
 import pathlib
@@ -47,18 +53,52 @@ ANGLES, SPEEDS, TORQUES = names("joint[{}].angle"), names("joint[{}].speed"), na
 # The robot outputs recorded by every run (besides the angles and speeds).
 ROBOT_OUTPUTS = (ANGLES + SPEEDS + names("motor[{}].speed") + names("motor[{}].torque")
                  + names("motor[{}].current") + names("motor[{}].voltage") + names("motor[{}].electricalPower")
+                 + ["tcp.x", "tcp.y", "tcp.z"]
                  + ["drives.energy", "drives.electricalEnergy", "drives.copperLoss", "friction.energy",
                     "stops.work", "robot.kineticEnergy", "robot.potentialEnergy"])
 REFERENCES = names("reference[{}].angle")
 
 
+ROBOT_ID, CONTROLLER_ID = "FanucAM100iB", "FanucAM100iBController"
+
+
+def experiment_numbers():
+    """The experiments of tests/data/experiments.csv (1..11)."""
+    return [int(r["no"]) for r in _experiment_rows()]
+
+
+def _experiment_rows():
+    with open(EXPERIMENTS_CSV, newline="") as f:
+        return list(csv.DictReader(line for line in f if not line.startswith("#")))
+
+
 def experiment_poses(no):
     """(start, stop) of the paper's experiment `no` (1..11), controller angles in rad."""
-    with open(EXPERIMENTS_CSV, newline="") as f:
-        rows = list(csv.DictReader(line for line in f if not line.startswith("#")))
-    row = next(r for r in rows if int(r["no"]) == no)
+    row = next((r for r in _experiment_rows() if int(r["no"]) == no), None)
+    if row is None:
+        nos = experiment_numbers()
+        raise ValueError(f"experiment {no}: the paper has experiments {nos[0]} to {nos[-1]}")
     return (np.radians([float(row[f"J{i}_start"]) for i in AXES]),
             np.radians([float(row[f"J{i}_stop"]) for i in AXES]))
+
+
+def check_fmus(robot_fmu, controller_fmu=None):
+    """Raises ValueError, saying what to do, unless robot_fmu is the robot FMU and
+    controller_fmu (if given) the controller FMU."""
+    for path, want, role in ((robot_fmu, ROBOT_ID, "ROBOT_FMU"), (controller_fmu, CONTROLLER_ID, "CONTROLLER_FMU")):
+        if path is None:
+            continue
+        if not pathlib.Path(path).is_file():
+            raise ValueError(f"{role} {path} does not exist: build/fmu builds target/fmu/{ROBOT_ID}.fmu "
+                             f"and target/fmu/{CONTROLLER_ID}.fmu")
+        try:
+            got = read_model_description(path).coSimulation.modelIdentifier
+        except Exception as e:  # not a zip, no modelDescription.xml, ...
+            raise ValueError(f"{role} {path} is not an FMU that FMPy can read: {e}") from e
+        if got != want:
+            order = "robot FMU first, then the controller FMU"
+            raise ValueError(f"{role} {path} is the {got} FMU, not {want}: give the {order} "
+                             f"(target/fmu/{ROBOT_ID}.fmu target/fmu/{CONTROLLER_ID}.fmu)")
 
 
 class Slave:
@@ -257,3 +297,52 @@ def run_experiment(robot_fmu, no, controller_fmu=None, step=STEP, ordering="sequ
     finally:
         controller.close()
     return result, stop
+
+
+def experiment_number(text):
+    """argparse type: an experiment number 1..11, with a message naming the range."""
+    try:
+        no = int(text)
+        experiment_poses(no)
+    except ValueError as e:
+        raise argparse.ArgumentTypeError(str(e) if text.lstrip("-").isdigit() else f"{text!r} is not a number") from None
+    return no
+
+
+def fmu_arguments(parser):
+    """The ROBOT_FMU [CONTROLLER_FMU] arguments of the example scripts."""
+    parser.add_argument("robot_fmu", metavar="ROBOT_FMU", help=f"the robot FMU (target/fmu/{ROBOT_ID}.fmu)")
+    parser.add_argument("controller_fmu", metavar="CONTROLLER_FMU", nargs="?",
+                        help=f"the controller FMU (target/fmu/{CONTROLLER_ID}.fmu); without it the "
+                             "user-written Python PdController drives the robot")
+
+
+def main(argv=None):
+    p = argparse.ArgumentParser(description="One of the paper's experiments in closed loop with the plain FMPy "
+                                            "master of this module; prints the tracking and final errors.")
+    fmu_arguments(p)
+    p.add_argument("--experiment", type=experiment_number, default=1, help="the paper's experiment, 1..11 (default 1)")
+    p.add_argument("--ordering", choices=["sequential", "ssp"], default="sequential",
+                   help="sequential (Gauss-Seidel, default) or ssp (what fmpy.ssp.simulate_ssp does)")
+    p.add_argument("--csv", help="also write every recorded variable to this CSV")
+    a = p.parse_args(argv)
+    try:
+        check_fmus(a.robot_fmu, a.controller_fmu)
+    except ValueError as e:
+        p.error(str(e))
+    if a.ordering == "ssp" and a.controller_fmu is None:
+        p.error("--ordering ssp needs the CONTROLLER_FMU (it reproduces simulate_ssp with both FMUs)")
+    result, stop = run_experiment(a.robot_fmu, a.experiment, a.controller_fmu, ordering=a.ordering)
+    track = max(np.max(np.abs(result[f"tracking[{i}].error"])) for i in AXES)
+    final = max(abs(result[-1][f"joint[{i}].angle"] - stop[i - 1]) for i in AXES)
+    kind = "controller FMU" if a.controller_fmu else "Python PdController"
+    print(f"experiment {a.experiment} ({kind}, {a.ordering}, {len(result)} rows to t = {result[-1]['time']:.3f} s): "
+          f"max tracking error {math.degrees(track):.2e} deg, final error {math.degrees(final):.2e} deg")
+    if a.csv:
+        np.savetxt(a.csv, result.view((np.float64, len(result.dtype.names))), delimiter=",",
+                   header=",".join(result.dtype.names), comments="", fmt="%.17g")
+        print(f"written {a.csv}")
+
+
+if __name__ == "__main__":
+    main()

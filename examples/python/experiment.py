@@ -4,10 +4,11 @@ usage: python examples/python/experiment.py ROBOT_FMU [CONTROLLER_FMU] [--experi
 
 With CONTROLLER_FMU the controller FMU drives the robot, otherwise the user-written
 PD + feedforward controller of closed_loop.py. Writes DIR/experimentNN.csv (every recorded
-variable, SI units) and DIR/experimentNN.png (joint angles, motor speeds, motor loading
-torques, motor currents and voltages over time, like the paper's Figures 7-12) and prints
-the summary (tracking error, final error, peak motor torque per axis, energies).
-build/demo runs experiment 1 with it.
+variable, SI units), DIR/experimentNN.png (joint angles with the reference, tracking errors,
+motor speeds, drive and loading torques, currents and voltages over time, like the paper's
+Figures 7-12; main axes and wrist on separate scales) and DIR/experimentNN.html (the run
+replayed in 3D, examples/python/replay.py) and prints the summary (tracking error, final
+error, peak motor torque per axis, energies). build/demo runs experiment 1 with it.
 """
 import argparse
 import math
@@ -17,6 +18,7 @@ import sys
 import numpy as np
 
 sys.path.insert(0, str(pathlib.Path(__file__).resolve().parent))
+import closed_loop  # noqa: E402
 from closed_loop import AXES, run_experiment  # noqa: E402
 
 SUMMARY_COLUMNS = (["experiment", "controller", "duration_s", "max_tracking_error_deg", "final_error_deg"]
@@ -64,52 +66,88 @@ def write_csv(result, path):
                header=",".join(result.dtype.names), comments="", fmt="%.17g")
 
 
+# Rows of the figure: label, variable pattern, scale, and an optional second variable drawn
+# dashed in the same colour (reference angle; motor loading torque next to the drive torque).
+PANELS = [("joint angle (deg)\nsolid: measured, dashed: reference", "joint[{}].angle", 180 / math.pi, "reference[{}].angle"),
+          ("tracking error (deg)\nreference - measured", "tracking[{}].error", 180 / math.pi, None),
+          ("motor speed (rpm)", "motor[{}].speed", 60 / (2 * math.pi), None),
+          ("motor torque (N.m)\nsolid: drive, dashed: loading", "drive[{}].torque", 1.0, "motor[{}].torque"),
+          ("motor current (A)", "motor[{}].current", 1.0, None),
+          ("motor voltage (V)", "motor[{}].voltage", 1.0, None)]
+# Main axes and wrist axes in two columns, each with its own scale: the wrist's torques and
+# errors are an order of magnitude below J1-J3's and would be flat lines on one axis.
+GROUPS = [("J1-J3 (main axes)", (1, 2, 3)), ("J4-J6 (wrist)", (4, 5, 6))]
+COLORS = ["C0", "C1", "C2", "C3", "C4", "C5"]
+
+
 def plot(result, path, title):
+    """The figure of a run: one row per PANELS entry, main axes left and wrist right."""
     import matplotlib
     matplotlib.use("Agg")
     import matplotlib.pyplot as plt
 
     t = result["time"]
-    panels = [("joint angle (deg)", "joint[{}].angle", 180 / math.pi),
-              ("motor speed (rpm)", "motor[{}].speed", 60 / (2 * math.pi)),
-              ("motor loading torque (N.m)", "motor[{}].torque", 1.0),
-              ("motor current (A)", "motor[{}].current", 1.0),
-              ("motor voltage (V)", "motor[{}].voltage", 1.0)]
-    fig, axes = plt.subplots(len(panels), 1, sharex=True, figsize=(9, 12), constrained_layout=True)
-    for ax, (label, pattern, scale) in zip(axes, panels):
-        for i in AXES:
-            ax.plot(t, scale * result[pattern.format(i)], label=f"J{i}", linewidth=1.2)
-        ax.set_ylabel(label)
-        ax.grid(True, alpha=0.3)
-    axes[0].legend(ncol=6, fontsize="small", loc="best")
-    axes[0].set_title(title)
-    axes[-1].set_xlabel("time (s)")
+    fig, axes = plt.subplots(len(PANELS), len(GROUPS), sharex=True, figsize=(13, 15), constrained_layout=True)
+    for row, (label, pattern, scale, second) in enumerate(PANELS):
+        for col, (group, joints) in enumerate(GROUPS):
+            ax = axes[row][col]
+            for i in joints:
+                ax.plot(t, scale * result[pattern.format(i)], color=COLORS[i - 1], label=f"J{i}", linewidth=1.2)
+                if second and second.format(i) in result.dtype.names:
+                    ax.plot(t, scale * result[second.format(i)], color=COLORS[i - 1], linestyle="--", linewidth=1.0)
+            ax.grid(True, alpha=0.3)
+            if col == 0:
+                ax.set_ylabel(label)
+            if row == 0:
+                ax.set_title(group)
+                ax.legend(ncol=3, fontsize="small", loc="best")
+    for ax in axes[-1]:
+        ax.set_xlabel("time (s)")
+    fig.suptitle(title)
     path.parent.mkdir(parents=True, exist_ok=True)
-    fig.savefig(path, dpi=100)
+    fig.savefig(path, dpi=90)
     plt.close(fig)
 
 
-def experiment(robot_fmu, no, controller_fmu=None, out=pathlib.Path("results"), quiet=False):
-    """Runs experiment `no`, writes out/experimentNN.csv and .png; returns the summary dict."""
+def title(no, kind):
+    return f"Fanuc AM100iB, experiment {no} ({kind} controller)"
+
+
+def write_replay(result, robot_fmu, path, no, kind):
+    import replay
+    return replay.write(result, robot_fmu, path, title(no, kind))
+
+
+def experiment(robot_fmu, no, controller_fmu=None, out=pathlib.Path("results"), quiet=False, replay_page=True):
+    """Runs experiment `no`, writes out/experimentNN.csv, .png and (replay_page) .html;
+    returns the summary dict."""
     result, stop = run_experiment(robot_fmu, no, controller_fmu)
     kind = "FMU" if controller_fmu else "Python PD+feedforward"
     out = pathlib.Path(out)
-    write_csv(result, out / f"experiment{no:02d}.csv")
-    plot(result, out / f"experiment{no:02d}.png", f"Fanuc AM100iB, experiment {no} ({kind} controller)")
+    files = [out / f"experiment{no:02d}.{ext}" for ext in ("csv", "png", "html")]
+    write_csv(result, files[0])
+    plot(result, files[1], title(no, kind))
+    if replay_page:
+        write_replay(result, robot_fmu, files[2], no, kind)
     s = summary(result, stop, no, kind)
     if not quiet:
         print_summary(s)
-        print(f"  results in {out / f'experiment{no:02d}.csv'} and {out / f'experiment{no:02d}.png'}")
+        shown = files if replay_page else files[:2]
+        print("  results in " + ", ".join(str(f) for f in shown))
     return s
 
 
-def main(argv=None):
-    p = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
-    p.add_argument("robot_fmu")
-    p.add_argument("controller_fmu", nargs="?")
-    p.add_argument("--experiment", type=int, default=1)
-    p.add_argument("--out", default="results")
+def main(argv=None, prog=None):
+    p = argparse.ArgumentParser(prog=prog, description=__doc__.split("\n\n")[0])
+    closed_loop.fmu_arguments(p)
+    p.add_argument("--experiment", type=closed_loop.experiment_number, default=1,
+                   help="the paper's experiment, 1..11 (default 1)")
+    p.add_argument("--out", default="results", help="folder of the results (default results)")
     a = p.parse_args(argv)
+    try:
+        closed_loop.check_fmus(a.robot_fmu, a.controller_fmu)
+    except ValueError as e:
+        p.error(str(e))
     experiment(a.robot_fmu, a.experiment, a.controller_fmu, pathlib.Path(a.out))
 
 

@@ -8,9 +8,10 @@ By default a dask.distributed LocalCluster with 2 worker processes (one thread e
 instance is used by one thread at a time anyway); --scheduler ADDRESS runs them on an
 existing distributed cluster instead. The FMUs travel to the workers as bytes and the CSV and
 PNG come back as bytes, so the workers need the Python packages (tests/fmpy/requirements.txt)
-but not this repository or a shared file system. A progress bar shows the runs finishing.
-Writes DIR/experimentNN.csv, DIR/experimentNN.png, DIR/summary.csv and DIR/summary.md
-(default DIR: results/experiments). build/demo --all runs it.
+but not this repository or a shared file system. On a terminal a progress bar counts the
+experiments finished (nothing is printed for it when stderr is a file or a pipe). Writes
+DIR/experimentNN.csv, .png and .html (the 3D replay, made here from the CSV), DIR/summary.csv
+and DIR/summary.md (default DIR: results/experiments). build/demo --all runs it.
 """
 import argparse
 import csv
@@ -22,6 +23,7 @@ import tempfile
 sys.path.insert(0, str(pathlib.Path(__file__).resolve().parent))
 import closed_loop  # noqa: E402
 import experiment  # noqa: E402
+import replay  # noqa: E402
 from closed_loop import AXES  # noqa: E402
 
 
@@ -35,7 +37,8 @@ def run_one(robot_bytes, controller_bytes, no):
         if controller_bytes is not None:
             controller = tmp / "FanucAM100iBController.fmu"
             controller.write_bytes(controller_bytes)
-        s = experiment.experiment(str(robot), no, controller and str(controller), tmp / "out", quiet=True)
+        s = experiment.experiment(str(robot), no, controller and str(controller), tmp / "out", quiet=True,
+                                  replay_page=False)
         return s, (tmp / "out" / f"experiment{no:02d}.csv").read_bytes(), (tmp / "out" / f"experiment{no:02d}.png").read_bytes()
 
 
@@ -63,59 +66,121 @@ def write_tables(summaries, out):
     (out / "summary.md").write_text(text)
 
 
+class Progress:
+    """`done/total experiments` with a bar, rewritten in place on a terminal; silent otherwise
+    (a log file gets no carriage-return updates)."""
+
+    WIDTH = 30
+
+    def __init__(self, total, stream=sys.stderr, enabled=True):
+        self.total, self.done, self.stream = total, 0, stream
+        self.enabled = enabled and stream.isatty()
+        self.show()
+
+    def show(self, last=None):
+        if not self.enabled:
+            return
+        filled = self.WIDTH * self.done // max(self.total, 1)
+        note = f" (experiment {last} done)" if last is not None else ""
+        self.stream.write(f"\r[{'#' * filled}{'.' * (self.WIDTH - filled)}] {self.done}/{self.total} experiments{note}")
+        self.stream.flush()
+
+    def advance(self, no):
+        self.done += 1
+        self.show(no)
+
+    def close(self):
+        if self.enabled:
+            self.stream.write("\n")
+            self.stream.flush()
+
+
 def run_all(robot_fmu, controller_fmu=None, out="results/experiments", experiments=range(1, 12),
             scheduler=None, workers=2, processes=True, progress_bar=True):
     """Runs the experiments on Dask; writes the files; returns the summaries (by experiment)."""
     import cloudpickle
-    from dask.distributed import Client, LocalCluster, progress
+    import dask
+    from dask.distributed import Client, LocalCluster, as_completed
 
     # Ship this code by value, so that remote workers need no copy of the repository.
     for module in (closed_loop, experiment, sys.modules[__name__]):
         cloudpickle.register_pickle_by_value(module)
     out = pathlib.Path(out)
     out.mkdir(parents=True, exist_ok=True)
+    experiments = list(experiments)
     if scheduler:
         client, cluster = Client(scheduler), None
     else:
-        cluster = LocalCluster(n_workers=workers, threads_per_worker=1, processes=processes,
-                               dashboard_address=None)
+        # forkserver rather than Dask's default spawn: a spawned worker ends with a full interpreter
+        # shutdown (numpy, matplotlib, FMPy torn down module by module), which on a busy 2-core
+        # machine outlasts the nanny's 4 s and ends in "Worker process still alive ..., killing";
+        # a forked one exits at once.
+        with dask.config.set({"distributed.worker.multiprocessing-method": "forkserver"}):
+            cluster = LocalCluster(n_workers=workers, threads_per_worker=1, processes=processes,
+                                   dashboard_address=None)
         client = Client(cluster)
+    results = {}
     try:
         robot = client.scatter(pathlib.Path(robot_fmu).read_bytes(), broadcast=True)
         controller = client.scatter(pathlib.Path(controller_fmu).read_bytes(), broadcast=True) if controller_fmu else None
-        futures = [client.submit(run_one, robot, controller, no, key=f"experiment-{no:02d}", pure=False)
-                   for no in experiments]
-        if progress_bar:
-            progress(futures)
-            print(file=sys.stderr)
-        summaries = []
-        for no, (s, csv_bytes, png_bytes) in zip(experiments, client.gather(futures)):
-            (out / f"experiment{no:02d}.csv").write_bytes(csv_bytes)
-            (out / f"experiment{no:02d}.png").write_bytes(png_bytes)
-            summaries.append(s)
+        futures = {client.submit(run_one, robot, controller, no, key=f"experiment-{no:02d}", pure=False): no
+                   for no in experiments}
+        progress = Progress(len(futures), enabled=progress_bar)
+        for future in as_completed(futures):
+            no = futures[future]
+            results[no] = future.result()
+            progress.advance(no)
+        progress.close()
     finally:
         client.close()
         if cluster is not None:
             cluster.close()
+    summaries = []
+    for no in experiments:
+        s, csv_bytes, png_bytes = results[no]
+        (out / f"experiment{no:02d}.csv").write_bytes(csv_bytes)
+        (out / f"experiment{no:02d}.png").write_bytes(png_bytes)
+        experiment.write_replay(replay.read_csv(out / f"experiment{no:02d}.csv"), robot_fmu,
+                                out / f"experiment{no:02d}.html", no, s["controller"])
+        summaries.append(s)
     write_tables(summaries, out)
     return summaries
 
 
-def main(argv=None):
-    p = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
-    p.add_argument("robot_fmu")
-    p.add_argument("controller_fmu", nargs="?")
-    p.add_argument("--out", default="results/experiments")
-    p.add_argument("--experiments", default="1-11", help="e.g. 1-11 or 1,3,5")
-    p.add_argument("--workers", type=int, default=int(os.environ.get("DASK_WORKERS", 2)))
+def experiment_list(text):
+    """argparse type: "1-11" or "1,3,5", each an experiment of the paper."""
+    try:
+        if "-" in text:
+            lo, hi = map(int, text.split("-"))
+            nos = list(range(lo, hi + 1))
+        else:
+            nos = [int(x) for x in text.split(",")]
+    except ValueError:
+        raise argparse.ArgumentTypeError(f"{text!r}: give a range like 1-11 or a list like 1,3,5") from None
+    for no in nos:
+        closed_loop.experiment_number(str(no))
+    if not nos:
+        raise argparse.ArgumentTypeError(f"{text!r} names no experiment")
+    return nos
+
+
+def main(argv=None, prog=None):
+    p = argparse.ArgumentParser(prog=prog, description=__doc__.split("\n\n")[0])
+    closed_loop.fmu_arguments(p)
+    p.add_argument("--out", default="results/experiments", help="folder of the results (default results/experiments)")
+    p.add_argument("--experiments", type=experiment_list, default="1-11", help="e.g. 1-11 (default) or 1,3,5")
+    p.add_argument("--workers", type=int, default=int(os.environ.get("DASK_WORKERS", 2)),
+                   help="worker processes of the local cluster (default 2, or DASK_WORKERS)")
     p.add_argument("--threads", action="store_true", help="LocalCluster of threads instead of processes")
-    p.add_argument("--scheduler", help="address of an existing dask.distributed scheduler")
+    p.add_argument("--scheduler", help="address of an existing dask.distributed scheduler, e.g. tcp://host:8786")
     a = p.parse_args(argv)
-    if "-" in a.experiments:
-        lo, hi = map(int, a.experiments.split("-"))
-        nos = list(range(lo, hi + 1))
-    else:
-        nos = [int(x) for x in a.experiments.split(",")]
+    try:
+        closed_loop.check_fmus(a.robot_fmu, a.controller_fmu)
+    except ValueError as e:
+        p.error(str(e))
+    if a.workers < 1:
+        p.error(f"--workers {a.workers}: at least 1")
+    nos = a.experiments
     summaries = run_all(a.robot_fmu, a.controller_fmu, a.out, nos, a.scheduler, a.workers, not a.threads)
     print((pathlib.Path(a.out) / "summary.md").read_text())
     worst = max(s["final_error_deg"] for s in summaries)

@@ -122,3 +122,5 @@ def test_dask_runner_writes_the_summary(fmu_path, tmp_path):
     for no in (5, 9):
         assert (out / f"experiment{no:02d}.png").stat().st_size > 10_000
         assert (out / f"experiment{no:02d}.csv").read_text().startswith("time,joint[1].angle")
+        # The 3D replay page, with three.js and the run inline.
+        assert (out / f"experiment{no:02d}.html").stat().st_size > 300_000

@@ -9,21 +9,35 @@
 //! A declaration is a builder, finished by its binding:
 //!
 //! ```
-//! # use fanuc_am100ib::fmi2::table::Table;
-//! # use fanuc_am100ib::units as u;
+//! use fanuc_am100ib::fmi2::table::{Phase, Table};
+//! use fanuc_am100ib::{axis_place, place};
+//!
 //! #[derive(Clone, Default)]
-//! struct Spring { force: f64, stiffness: [f64; 6], position: [f64; 6] }
+//! struct Spring {
+//!     force: f64,
+//!     stiffness: [f64; 6],
+//!     position: [f64; 6],
+//! }
 //!
 //! let mut t = Table::<Spring>::new();
-//! t.input("force", 1).unit(u::TORQUE).start(0.0).description("applied force").stored(|m| &mut m.force);
+//! t.input("force", 1).start(0.0).description("applied force").stored(place!(|m: Spring| m.force));
 //! t.parameter("spring[{i}].stiffness", 10)
 //!     .axes(6)
 //!     .min(0.0)
 //!     .start(100.0)
 //!     .description("stiffness of spring {i}")
-//!     .stored_axis(|m, i| &mut m.stiffness[i]);
-//! t.output("spring[{i}].position", 20).axes(6).description("position of spring {i}").computed_axis(|m, i| m.position[i]);
+//!     .stored_axis(axis_place!(|m: Spring, i| m.stiffness[i]));
+//! t.output("spring[{i}].position", 20)
+//!     .axes(6)
+//!     .description("position of spring {i}")
+//!     .computed_axis(|m: &Spring, i| m.position[i]);
 //! assert_eq!(t.variables().len(), 13);
+//!
+//! let mut m = Spring::default();
+//! t.set(&mut m, 13, 250.0, Phase::BeforeInitialization).unwrap(); // spring[3].stiffness
+//! assert_eq!(m.stiffness[2], 250.0);
+//! let e = t.set(&mut m, 13, -1.0, Phase::BeforeInitialization).unwrap_err();
+//! assert_eq!(e, "spring[3].stiffness = -1 refused: below its minimum 0; the previous value is kept");
 //! ```
 //!
 //! Serialization order (the FMU-state layout): the stored values of the parameters, then the

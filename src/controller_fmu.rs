@@ -237,18 +237,24 @@ angles and speeds in, driving torque of each motor out.";
             .max(1.0)
             .rule(|x| if x > 0.0 { Ok(()) } else { Err("must be in (0, 1]".into()) })
             .stored(place!(|m: Self| m.settings.override_fraction));
-        t.parameter("trajectory.dwellBefore", VR_DWELL_BEFORE)
-            .unit(u::TIME)
-            .description("rest at the start pose before the motion")
-            .start(d.dwell_before)
-            .min(0.0)
-            .stored(place!(|m: Self| m.settings.dwell_before));
-        t.parameter("trajectory.dwellAfter", VR_DWELL_AFTER)
-            .unit(u::TIME)
-            .description("rest at the stop pose after the motion")
-            .start(d.dwell_after)
-            .min(0.0)
-            .stored(place!(|m: Self| m.settings.dwell_after));
+        for (vr, name, what, start, place) in [
+            (
+                VR_DWELL_BEFORE,
+                "trajectory.dwellBefore",
+                "rest at the start pose before the motion",
+                d.dwell_before,
+                place!(|m: Self| m.settings.dwell_before),
+            ),
+            (
+                VR_DWELL_AFTER,
+                "trajectory.dwellAfter",
+                "rest at the stop pose after the motion",
+                d.dwell_after,
+                place!(|m: Self| m.settings.dwell_after),
+            ),
+        ] {
+            t.parameter(name, vr).unit(u::TIME).description(what).start(start).min(0.0).stored(place);
+        }
         t.parameter("control.bandwidth", VR_BANDWIDTH)
             .unit(u::FREQUENCY)
             .description("natural frequency f > 0 of the PD feedback, both poles of every axis at w = 2 pi f (critically damped): Kp = w^2, Kd = 2 w in acceleration units")

@@ -21,7 +21,7 @@ use std::panic::{catch_unwind, AssertUnwindSafe};
 use std::ptr::null_mut;
 
 use super::fmu_state::Snapshot;
-use super::guid::guid;
+use super::guid::guid_from_parts;
 use super::instance::{BooleanScalar, Instance, IntegerScalar, RealScalar, Scalar};
 use super::logging::{Category, Logger};
 use super::model::FmuModel;
@@ -158,7 +158,9 @@ unsafe fn instantiate_checked<M: FmuModel>(
     if fmu_guid.is_null() {
         return refuse("fmuGUID is NULL".into());
     }
-    let ours = guid::<M>();
+    // One table for the GUID and the instance: building it is most of an instantiation.
+    let table = M::table();
+    let ours = guid_from_parts(M::MODEL_IDENTIFIER, M::VERSION, &table.variables());
     let theirs = CStr::from_ptr(fmu_guid).to_string_lossy();
     if theirs != ours.as_str() {
         return refuse(format!(
@@ -178,7 +180,7 @@ unsafe fn instantiate_checked<M: FmuModel>(
             }
         }
     };
-    let instance = Box::new(Instance::<M>::new(M::new(), logger, resource_dir, ours));
+    let instance = Box::new(Instance::<M>::new(M::new(), table, logger, resource_dir, ours));
     Box::into_raw(instance) as fmi2Component
 }
 

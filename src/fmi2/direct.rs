@@ -49,7 +49,8 @@ impl<M: FmuModel> Direct<M> {
             T::check(row, value).map_err(ModelError)?;
         }
         for &(vr, value) in values {
-            self.table.set(&mut self.model, vr, value, self.phase).map_err(ModelError)?;
+            let row = self.table.lookup(vr).expect("checked above");
+            T::write(row, &mut self.model, self.phase, value).map_err(ModelError)?;
         }
         self.model.values_changed();
         Ok(())

@@ -15,7 +15,7 @@ use super::fmu_state::snapshot_tag;
 use super::logging::{Category, Logger};
 use super::model::{FmuModel, StepOutcome};
 use super::state_machine::{Call, State};
-use super::table::{Declared, GetSet, Phase, Table};
+use super::table::{Declared, GetSet, Kind, Phase, Table};
 use super::types::{fmi2Boolean, fmi2Integer, fmi2Real, fmi2Status};
 use crate::variables::{VarType, Variable};
 
@@ -63,9 +63,10 @@ pub fn time_tolerance(t: f64) -> f64 {
 }
 
 impl<M: FmuModel> Instance<M> {
-    pub fn new(model: M, logger: Logger, resource_dir: Option<PathBuf>, guid: String) -> Self {
+    /// `table` is `M::table()` and `guid` its GUID ([`super::guid::guid`]).
+    pub fn new(model: M, table: Table<M>, logger: Logger, resource_dir: Option<PathBuf>, guid: String) -> Self {
         let state_tag = snapshot_tag(&guid);
-        Instance { model, layer: LayerState::fresh(), logger, table: M::table(), resource_dir, guid, state_tag }
+        Instance { model, layer: LayerState::fresh(), logger, table, resource_dir, guid, state_tag }
     }
 
     pub fn state(&self) -> State {
@@ -159,7 +160,7 @@ impl<M: FmuModel> Instance<M> {
     pub fn get_values<S: Scalar<M>>(&mut self, call: Call, vrs: &[u32], out: &mut [S::C]) -> fmi2Status {
         let phase = self.phase();
         for (&vr, slot) in vrs.iter().zip(out.iter_mut()) {
-            let value = self.row_of_type(vr, S::TYPE).map(|row| S::R::get(row, &self.model, phase));
+            let value = self.row_of_type(vr, S::R::TYPE).map(|row| S::R::get(row, &self.model, phase));
             match value {
                 Ok(Some(v)) => *slot = S::to_c(v),
                 Ok(None) => unreachable!("the row's type was checked"),
@@ -173,7 +174,7 @@ impl<M: FmuModel> Instance<M> {
     /// checked before any value is written, so a refused call changes nothing.
     pub fn set_values<S: Scalar<M>>(&mut self, call: Call, vrs: &[u32], values: &[S::C]) -> fmi2Status {
         for (&vr, &value) in vrs.iter().zip(values) {
-            let checked = self.settable_row(vr, S::TYPE).and_then(|row| S::R::check(row, S::from_c(value)));
+            let checked = self.settable_row(vr, S::R::TYPE).and_then(|row| S::R::check(row, S::from_c(value)));
             if let Err(msg) = checked {
                 return self.fail(call, msg);
             }
@@ -309,7 +310,6 @@ impl<M: FmuModel> Instance<M> {
 pub trait Scalar<M> {
     type C: Copy;
     type R: GetSet<M>;
-    const TYPE: VarType;
     fn from_c(c: Self::C) -> Self::R;
     fn to_c(r: Self::R) -> Self::C;
 }
@@ -321,7 +321,6 @@ pub struct BooleanScalar;
 impl<M> Scalar<M> for RealScalar {
     type C = fmi2Real;
     type R = f64;
-    const TYPE: VarType = VarType::Real;
     fn from_c(c: f64) -> f64 {
         c
     }
@@ -333,7 +332,6 @@ impl<M> Scalar<M> for RealScalar {
 impl<M> Scalar<M> for IntegerScalar {
     type C = fmi2Integer;
     type R = i32;
-    const TYPE: VarType = VarType::Integer;
     fn from_c(c: i32) -> i32 {
         c
     }
@@ -345,7 +343,6 @@ impl<M> Scalar<M> for IntegerScalar {
 impl<M> Scalar<M> for BooleanScalar {
     type C = fmi2Boolean;
     type R = bool;
-    const TYPE: VarType = VarType::Boolean;
     fn from_c(c: fmi2Boolean) -> bool {
         c != 0
     }

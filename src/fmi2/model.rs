@@ -54,12 +54,6 @@ pub trait FmuModel: Sized + Clone + Send + 'static {
         Self::table().variables()
     }
 
-    /// The name of value reference `vr` for a message (`"vr N"` if the table has none).
-    /// It builds the whole table, so it is meant for refusals, not for hot paths.
-    fn variable_name(vr: u32) -> String {
-        Self::table().lookup(vr).map(|r| r.variable.name.clone()).unwrap_or_else(|| format!("vr {vr}"))
-    }
-
     /// `(startTime, stopTime, stepSize)` of the DefaultExperiment.
     fn default_experiment() -> (f64, f64, f64);
 

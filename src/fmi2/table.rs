@@ -153,7 +153,7 @@ pub struct Declared<D> {
 /// A field of the model's own state that no variable stores (integrated state, time, flags):
 /// saved in FMU states after the variables.
 pub struct Internal<D> {
-    pub name: String,
+    name: String,
     kind: InternalKind<D>,
 }
 
@@ -378,16 +378,6 @@ impl<D: 'static> Table<D> {
             .map(|i| &self.rows[self.by_vr[i]])
     }
 
-    /// The row named `name`.
-    pub fn named(&self, name: &str) -> Option<&Declared<D>> {
-        self.rows.iter().find(|r| r.variable.name == name)
-    }
-
-    /// The internal fields, in FMU-state order.
-    pub fn internal_fields(&self) -> impl Iterator<Item = &Internal<D>> {
-        self.internal.iter()
-    }
-
     /// The value of `vr` as type `T` (`None`: no such variable of that type). For Rust
     /// callers and tests; the FMI layer goes through [`GetSet`] with its own checks.
     pub fn get<T: GetSet<D>>(&self, data: &D, vr: u32, phase: Phase) -> Option<T> {
@@ -455,17 +445,17 @@ impl<D: 'static> Table<D> {
         Table { rows, by_vr: self.by_vr, internal }
     }
 
-    /// Stored values in FMU-state order (see the module docs), then the internal fields.
+    /// The rows with a stored value, in FMU-state order (see the module docs); the internal
+    /// fields follow them in the state.
     fn state_rows(&self) -> impl Iterator<Item = &Declared<D>> {
         let group = |r: &&Declared<D>| match r.variable.causality {
             Causality::Parameter => 0,
             Causality::Output | Causality::Local => 1,
             _ => 2,
         };
-        let stored: Vec<&Declared<D>> = self.rows.iter().filter(|r| r.binding.is_stored()).collect();
-        let mut ordered = stored;
-        ordered.sort_by_key(group); // stable: declaration order within a group
-        ordered.into_iter()
+        let mut stored: Vec<&Declared<D>> = self.rows.iter().filter(|r| r.binding.is_stored()).collect();
+        stored.sort_by_key(group); // stable: declaration order within a group
+        stored.into_iter()
     }
 
     /// Number of 8-byte values of an FMU state of this table.

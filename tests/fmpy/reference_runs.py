@@ -80,14 +80,24 @@ def robot_impact(robot_path):
     robot.start(reals=PAYLOAD)
     robot.set([f"drive[{i}].torque" for i in range(1, 7)], IMPACT_TORQUES)
     robot.set([f"drive[{i}].friction" for i in range(1, 7)], IMPACT_FRICTION)
-    rows, saved = [robot.record()], None
-    for k in range(200):
-        robot.slave.doStep(currentCommunicationPoint=k * 0.01, communicationStepSize=0.01)
-        rows.append(robot.record())
-        if k + 1 == round(SAVE_AT / 0.01):
-            saved = robot.serialized_state()
+    rows, saved = step_robot(robot, 0)
     robot.close()
     return {"robot": np.array(rows)}, {"robot": saved}, robot
+
+
+IMPACT_STEP, IMPACT_STEPS = 0.01, 200
+
+
+def step_robot(robot, first):
+    """Steps `first` .. IMPACT_STEPS of robot_impact: the rows from step `first`'s start on, and
+    the state serialized at SAVE_AT (None if that is not after `first`)."""
+    rows, saved = [robot.record()], None
+    for k in range(first, IMPACT_STEPS):
+        robot.slave.doStep(currentCommunicationPoint=k * IMPACT_STEP, communicationStepSize=IMPACT_STEP)
+        rows.append(robot.record())
+        if k + 1 == round(SAVE_AT / IMPACT_STEP):
+            saved = robot.serialized_state()
+    return rows, saved
 
 
 def closed_loop(robot_path, controller_path, h=1e-3, record_every=10):
@@ -96,14 +106,24 @@ def closed_loop(robot_path, controller_path, h=1e-3, record_every=10):
     controller.start(integers={"trajectory.experiment": 1})
     start = dict(zip([f"trajectory.start[{i}]" for i in range(1, 7)], controller.get([f"trajectory.start[{i}]" for i in range(1, 7)])))
     robot.start(reals={f"joint[{i}].angle": start[f"trajectory.start[{i}]"] for i in range(1, 7)})
-    duration = controller.get(["trajectory.duration"])[0]
+    rows, saved = sequential_master(robot, controller, 0, h, record_every)
+    robot.close()
+    controller.close()
+    return {key: np.array(v) for key, v in rows.items()}, saved, (robot, controller)
+
+
+def sequential_master(robot, controller, first, h=1e-3, record_every=10):
+    """The closed loop from communication point `first` to the trajectory's end: the robot's
+    measurement to the controller, its torques to the robot, then both step. Returns the rows
+    recorded every `record_every` points and the states serialized at SAVE_AT (empty if that is
+    before `first`)."""
+    n = round(controller.get(["trajectory.duration"])[0] / h)
     angles = [f"joint[{i}].angle" for i in range(1, 7)]
     speeds = [f"joint[{i}].speed" for i in range(1, 7)]
     torques = [f"drive[{i}].torque" for i in range(1, 7)]
-    n = round(duration / h)
     rows = {"robot": [], "controller": []}
     saved = {}
-    for k in range(n + 1):
+    for k in range(first, n + 1):
         controller.set(angles + speeds, robot.get(angles + speeds))
         robot.set(torques, controller.get(torques))
         if k % record_every == 0:
@@ -113,12 +133,9 @@ def closed_loop(robot_path, controller_path, h=1e-3, record_every=10):
             saved = {"robot": robot.serialized_state(), "controller": controller.serialized_state()}
         if k == n:
             break
-        t = k * h
-        controller.slave.doStep(currentCommunicationPoint=t, communicationStepSize=h)
-        robot.slave.doStep(currentCommunicationPoint=t, communicationStepSize=h)
-    robot.close()
-    controller.close()
-    return {key: np.array(v) for key, v in rows.items()}, saved, (robot, controller)
+        controller.slave.doStep(currentCommunicationPoint=k * h, communicationStepSize=h)
+        robot.slave.doStep(currentCommunicationPoint=k * h, communicationStepSize=h)
+    return rows, saved
 
 
 def write(folder, run, rows, saved, fmus):

@@ -9,7 +9,7 @@ import pytest
 
 import reference_runs as ref
 
-SAVE_ROW = {"robot_impact": round(ref.SAVE_AT / 0.01), "closed_loop": round(ref.SAVE_AT / 1e-3) // 10}
+SAVE_ROW = {"robot_impact": round(ref.SAVE_AT / ref.IMPACT_STEP), "closed_loop": round(ref.SAVE_AT / 1e-3) // 10}
 
 
 def stored(repo_root, run):
@@ -70,10 +70,7 @@ def restored(path, name, state, guid):
 def test_robot_state_of_the_stored_run_continues_bit_identically(repo_root, fmu_path):
     meta, expected, states = stored(repo_root, "robot_impact")
     robot = restored(fmu_path, "restored robot", states["robot"], meta["guid"]["robot"])
-    rows = [robot.record()]
-    for k in range(SAVE_ROW["robot_impact"], 200):
-        robot.slave.doStep(currentCommunicationPoint=k * 0.01, communicationStepSize=0.01)
-        rows.append(robot.record())
+    rows, _ = ref.step_robot(robot, SAVE_ROW["robot_impact"])
     robot.close()
     assert_same_bits(np.array(rows), expected["robot"][SAVE_ROW["robot_impact"] :], meta["variables"]["robot"], "restored robot")
 
@@ -82,22 +79,7 @@ def test_closed_loop_states_of_the_stored_run_continue_bit_identically(repo_root
     meta, expected, states = stored(repo_root, "closed_loop")
     robot = restored(fmu_path, "restored robot (closed loop)", states["robot"], meta["guid"]["robot"])
     controller = restored(controller_fmu_path, "restored controller", states["controller"], meta["guid"]["controller"])
-    h, first = 1e-3, round(ref.SAVE_AT / 1e-3)
-    duration = controller.get(["trajectory.duration"])[0]
-    angles, speeds = [f"joint[{i}].{q}" for q in ("angle",) for i in range(1, 7)], [f"joint[{i}].speed" for i in range(1, 7)]
-    torques = [f"drive[{i}].torque" for i in range(1, 7)]
-    rows = {"robot": [], "controller": []}
-    n = round(duration / h)
-    for k in range(first, n + 1):
-        controller.set(angles + speeds, robot.get(angles + speeds))
-        robot.set(torques, controller.get(torques))
-        if k % 10 == 0:
-            rows["robot"].append(robot.record())
-            rows["controller"].append(controller.record())
-        if k == n:
-            break
-        controller.slave.doStep(currentCommunicationPoint=k * h, communicationStepSize=h)
-        robot.slave.doStep(currentCommunicationPoint=k * h, communicationStepSize=h)
+    rows, _ = ref.sequential_master(robot, controller, round(ref.SAVE_AT / 1e-3))
     robot.close()
     controller.close()
     for key in ("robot", "controller"):

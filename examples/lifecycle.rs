@@ -285,13 +285,13 @@ macro_rules! lifecycle {
     ok(fmi2SetFMUstate(b, sb), "set deserialized state");
     let mut tb = t;
     euler(b, 10, &mut tb, &mut x, &mut dx);
-    // Refusals: a state vector of the wrong length, a non-finite state, a co-simulation call.
+    // Refusals: a state vector of the wrong length, a co-simulation call; a non-finite
+    // state is discarded (the instance goes on).
     let mut bad = vec![f64::NAN; nx + 1];
     assert_eq!(fmi2SetContinuousStates(b, bad.as_ptr(), nx + 1), fmi2Error);
     ok(fmi2SetFMUstate(b, sb), "restore after the error");
     if nx > 0 {
-        assert_eq!(fmi2SetContinuousStates(b, bad.as_ptr(), nx), fmi2Error);
-        ok(fmi2SetFMUstate(b, sb), "restore after the error");
+        assert_eq!(fmi2SetContinuousStates(b, bad.as_ptr(), nx), fmi2Discard);
     }
     assert_eq!(fmi2GetDerivatives(b, bad.as_mut_ptr(), nx + 1), fmi2Error);
     ok(fmi2SetFMUstate(b, sb), "restore after the error");

@@ -241,14 +241,33 @@ fn without_event_indicators_the_stop_torque_is_the_piecewise_function_of_the_sta
     assert!(derivatives(&f)[7] < -10.0, "the stop acts at once");
 }
 
+/// A non-finite state (an integrator's trial step too long) is discarded: the master is
+/// asked for a shorter step, and the instance goes on from the states it had.
+#[test]
+fn a_non_finite_state_is_discarded_and_the_states_are_kept() {
+    let f = in_continuous_time(START, &[]);
+    let (before, rates_before) = (states(&f), derivatives(&f));
+    for bad in [f64::NAN, f64::INFINITY, f64::NEG_INFINITY] {
+        let mut x = before.clone();
+        x[3] = bad;
+        assert_eq!(set_states(&f, &x), fmi2Discard);
+        let message = format!("fmi2SetContinuousStates: x[3] (joint[4].angle) = {bad} discarded: not finite");
+        assert!(f.last().contains(&message), "{}", f.last());
+        assert_eq!(f.messages().last().unwrap().category, "logStatusDiscard");
+        assert_eq!(f.state(), State::ContinuousTimeMode);
+        assert_eq!(states(&f), before);
+        assert_eq!(derivatives(&f), rates_before);
+    }
+    let mut x = before.clone();
+    x[3] += 1e-3;
+    assert_eq!(set_states(&f, &x), fmi2OK, "the retry with a finite state is taken");
+    assert_eq!(states(&f), x);
+}
+
 #[test]
 fn bad_arguments_are_refused_naming_what_is_wrong() {
     let f = in_continuous_time(START, &[]);
-    let mut x = states(&f);
-    x[3] = f64::NAN;
-    assert_eq!(set_states(&f, &x), fmi2Error);
-    assert!(f.last().contains("x[3] (joint[4].angle) = NaN refused"), "{}", f.last());
-    let f = in_continuous_time(START, &[]);
+    let x = states(&f);
     assert_eq!(unsafe { me::set_continuous_states::<R>(f.c, x.as_ptr(), 5) }, fmi2Error);
     assert!(f.last().contains("nx = 5, but this FMU has 17"), "{}", f.last());
     let f = in_continuous_time(START, &[]);

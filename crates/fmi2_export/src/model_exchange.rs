@@ -10,6 +10,7 @@
 
 use super::api::{enter, slice, slice_mut};
 use super::instance::Instance;
+use super::logging::Category;
 use super::model::{ModelExchange, StepEvent};
 use super::state_machine::{Call, State};
 use super::types::*;
@@ -95,6 +96,11 @@ impl<M: ModelExchange> Instance<M> {
     }
 
     /// `fmi2SetContinuousStates`: every value checked finite before any is written.
+    ///
+    /// A non-finite state is what an integrator's trial step too long for the dynamics
+    /// gives, so it is discarded rather than an error: `fmi2Discard` asks a model-exchange
+    /// master for a shorter step (FMI 2.0, section 2.1.3), and the instance keeps its states
+    /// and its mode, as if the call had not been made.
     pub fn set_continuous_states(&mut self, x: &[f64]) -> fmi2Status {
         let call = Call::SetContinuousStates;
         if let Err(e) = self.check_count("nx", x.len(), self.state_count()) {
@@ -102,8 +108,16 @@ impl<M: ModelExchange> Instance<M> {
         }
         if let Some(k) = x.iter().position(|v| !v.is_finite()) {
             let name = self.state_name(k);
-            return self
-                .fail(call, format_args!("x[{k}] ({name}) = {} refused: not finite; the states are kept", x[k]));
+            self.log(
+                fmi2Status::fmi2Discard,
+                Category::StatusDiscard,
+                format_args!(
+                    "{}: x[{k}] ({name}) = {} discarded: not finite; the states are kept (retry with a shorter step)",
+                    call.name(),
+                    x[k]
+                ),
+            );
+            return fmi2Status::fmi2Discard;
         }
         self.model.set_continuous_states(x);
         fmi2OK

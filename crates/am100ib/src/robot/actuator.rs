@@ -74,7 +74,7 @@ impl std::fmt::Display for PeakTorqueError {
     fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
         write!(
             f,
-            "the peak torque of drive {} is {} N.m: it must be > 0 (infinity for no limit)",
+            "drive[{}].peakTorque = {} N.m: a drive needs a peak torque > 0 (a large value for no limit)",
             self.drive, self.value
         )
     }
@@ -185,9 +185,13 @@ mod tests {
         assert!(TorqueLimits::NONE.validate().is_ok());
         let mut l = TorqueLimits::default();
         l.peak[4] = 0.0;
-        assert!(l.validate().unwrap_err().to_string().contains("peak torque of drive 5 is 0 N.m"));
+        assert!(l
+            .validate()
+            .unwrap_err()
+            .to_string()
+            .contains("drive[5].peakTorque = 0 N.m: a drive needs a peak torque > 0"));
         l.peak[4] = f64::NAN;
-        assert!(l.validate().unwrap_err().to_string().contains("drive 5 is NaN"));
+        assert!(l.validate().unwrap_err().to_string().contains("drive[5].peakTorque = NaN N.m"));
     }
 
     #[test]

@@ -10,7 +10,7 @@
 //! (see [`super::joints`]); inertia tensors are about the centre of mass, in the link's
 //! frame; joint limits are in controller angles (J3 relative to the horizontal).
 
-use super::actuator::{TorqueLimits, SRC_PEAK_TORQUE};
+use super::actuator::{PeakTorqueError, TorqueLimits, SRC_PEAK_TORQUE};
 use super::{Mat3, Vec3, N_JOINTS};
 
 /// Inertia tensor about the centre of mass, in the link frame (kg.m2).
@@ -726,9 +726,7 @@ impl RobotParams {
             check_inertia(&format!("link[{}]", l + 1), &link.inertia)?;
         }
         check_inertia("payload", &self.payload.inertia)?;
-        if let Some(d) = self.drive_limits.peak.iter().position(|p| p.is_nan() || *p <= 0.0) {
-            return Err(ParamError::PeakTorqueParameter { drive: d + 1, value: self.drive_limits.peak[d] });
-        }
+        self.drive_limits.validate().map_err(ParamError::PeakTorque)?;
         for (j, lim) in self.limits.iter().enumerate() {
             if lim.lower >= lim.upper {
                 return Err(ParamError::LimitsNotOrdered { joint: j + 1, lower: lim.lower, upper: lim.upper });
@@ -777,12 +775,7 @@ pub enum ParamError {
         smallest: f64,
     },
     /// `drive[i].peakTorque` not > 0 (or NaN).
-    PeakTorqueParameter {
-        /// The drive, 1-based.
-        drive: usize,
-        /// Its peak torque (N.m).
-        value: f64,
-    },
+    PeakTorque(PeakTorqueError),
     /// `joint[i].lowerLimit` not below `joint[i].upperLimit`.
     LimitsNotOrdered {
         /// The joint, 1-based.
@@ -806,10 +799,7 @@ impl std::fmt::Display for ParamError {
             ParamError::InertiaNotPositive { body, smallest } => {
                 write!(f, "{body}.inertia is not positive semi-definite (smallest principal moment {smallest})")
             }
-            ParamError::PeakTorqueParameter { drive, value } => write!(
-                f,
-                "drive[{drive}].peakTorque = {value} N.m: a drive needs a peak torque > 0 (a large value for no limit)"
-            ),
+            ParamError::PeakTorque(e) => e.fmt(f),
             ParamError::LimitsNotOrdered { joint, lower, upper } => {
                 write!(f, "joint[{joint}].lowerLimit = {lower} must be below joint[{joint}].upperLimit = {upper}")
             }
@@ -817,7 +807,14 @@ impl std::fmt::Display for ParamError {
     }
 }
 
-impl std::error::Error for ParamError {}
+impl std::error::Error for ParamError {
+    fn source(&self) -> Option<&(dyn std::error::Error + 'static)> {
+        match self {
+            ParamError::PeakTorque(e) => Some(e),
+            _ => None,
+        }
+    }
+}
 
 fn check_inertia(name: &str, i: &Inertia) -> Result<(), ParamError> {
     let (a, b, c) = (i.xx, i.yy, i.zz);

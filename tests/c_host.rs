@@ -465,19 +465,19 @@ fn closed_loop_linux64_and_win64_give_the_same_bits_but_for_the_c_runtime_trig()
 
 /// The shipped robot library of `platform` in model exchange for 2 s under the host's
 /// explicit Euler (0.1 ms) with state events: constant drive torques and friction inputs that
-/// throw J2 into its hard stop (those of `tests/fmpy/reference_runs.py`'s impact run), a 6 kg
-/// payload. Every robot output and every continuous state each 5 ms, as the host printed them.
+/// throw J2 into its hard stop, with a 6 kg payload (`tests/data/impact_run.txt`, the inputs of
+/// `tests/fmpy/reference_runs.py`'s impact run). Every robot output and every continuous state each 5 ms, as the host printed them.
 fn model_exchange_run(platform: Platform) -> String {
     let vr = vr_of::<RobotFmu>;
     let lib = shipped::<RobotFmu>("FANUC_FMU", platform);
     let mut plan = format!("me\nlib {}\nguid {}\n", platform.host_path(&lib), guid::<RobotFmu>());
-    let torques = [0.3, 2.5, -0.4, 0.05, -0.05, 0.02];
-    let friction = [-0.02, -0.05, 0.01, -0.002, 0.002, -0.001];
-    for i in 0..6 {
-        plan += &format!("set {} {}\n", vr(&format!("drive[{}].torque", i + 1)), torques[i]);
-        plan += &format!("set {} {}\n", vr(&format!("drive[{}].friction", i + 1)), friction[i]);
+    let inputs =
+        std::fs::read_to_string(format!("{ROOT}/tests/data/impact_run.txt")).expect("tests/data/impact_run.txt");
+    for line in inputs.lines().filter(|l| !l.trim().is_empty() && !l.starts_with('#')) {
+        let (name, value) = line.split_once(' ').unwrap_or_else(|| panic!("impact_run.txt: {line:?}"));
+        let value: f64 = value.trim().parse().unwrap_or_else(|e| panic!("impact_run.txt: {line:?}: {e}"));
+        plan += &format!("set {} {value}\n", vr(name));
     }
-    plan += &format!("set {} 6\nset {} 0.08\n", vr("payload.mass"), vr("payload.com.z"));
     let outputs = of::<RobotFmu>(Causality::Output);
     let states = robot_states();
     let indicators = RobotFmu::MODEL_EXCHANGE.expect("the robot has model exchange").event_indicators;

@@ -23,9 +23,20 @@ import numpy as np
 from fmpy import extract, read_model_description
 from fmpy.fmi2 import FMU2Slave
 
-IMPACT_TORQUES = [0.3, 2.5, -0.4, 0.05, -0.05, 0.02]  # N.m on the motor shafts
-IMPACT_FRICTION = [-0.02, -0.05, 0.01, -0.002, 0.002, -0.001]  # N.m
-PAYLOAD = {"payload.mass": 6.0, "payload.com.z": 0.08}
+
+
+def impact_inputs():
+    """The impact run's inputs, {variable: value}, from tests/data/impact_run.txt (shared with
+    tests/c_host.rs)."""
+    path = pathlib.Path(__file__).resolve().parents[1] / "data" / "impact_run.txt"
+    lines = [line.split() for line in path.read_text().splitlines() if line.strip() and not line.startswith("#")]
+    return {name: float(value) for name, value in lines}
+
+
+_IMPACT = impact_inputs()
+IMPACT_TORQUES = [_IMPACT[f"drive[{i}].torque"] for i in range(1, 7)]  # N.m on the motor shafts
+IMPACT_FRICTION = [_IMPACT[f"drive[{i}].friction"] for i in range(1, 7)]  # N.m
+PAYLOAD = {name: value for name, value in _IMPACT.items() if name.startswith("payload.")}
 SAVE_AT = 1.0
 
 

@@ -231,7 +231,9 @@ joint angles and speeds in, driving torque of each motor out.";
     const VERSION: &'static str = env!("CARGO_PKG_VERSION");
     const GENERATION_TOOL: &'static str = concat!("fanuc_am100ib ", env!("CARGO_PKG_VERSION"), " (Rust)");
     const STATE_FORMAT_VERSION: u32 = 4;
-    const MODEL_EXCHANGE: Option<ModelExchangeInfo> = Some(ModelExchangeInfo { event_indicators: 0 });
+    // No states and no events: `fmi2CompletedIntegratorStep` has nothing to do.
+    const MODEL_EXCHANGE: Option<ModelExchangeInfo> =
+        Some(ModelExchangeInfo { event_indicators: 0, completed_integrator_step_not_needed: true });
 
     fn table() -> Table<Self> {
         let mut t = Table::new();

@@ -619,7 +619,10 @@ motors), TCP pose and energies out.";
     const STATE_FORMAT_VERSION: u32 = 4;
     /// Event indicators: the six hard stops' branch margins, then the six drives' margins
     /// to their peak torques.
-    const MODEL_EXCHANGE: Option<ModelExchangeInfo> = Some(ModelExchangeInfo { event_indicators: 2 * N_JOINTS });
+    // fmi2CompletedIntegratorStep catches up on a stop switch or a drive limit that the
+    // master stepped over (`model_exchange`).
+    const MODEL_EXCHANGE: Option<ModelExchangeInfo> =
+        Some(ModelExchangeInfo { event_indicators: 2 * N_JOINTS, completed_integrator_step_not_needed: false });
 
     fn table() -> Table<Self> {
         let mut t = Table::new();

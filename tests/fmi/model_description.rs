@@ -1,5 +1,6 @@
 //! The committed `modelDescription/modelDescription.xml` is the one the code renders.
 
+use fanuc_am100ib::controller_fmu::ControllerFmu;
 use fanuc_am100ib::robot_fmu::RobotFmu;
 use fmi2_export::model_description::{problems, render};
 
@@ -17,4 +18,13 @@ fn committed_model_description_is_current() {
 #[test]
 fn robot_variable_table_follows_fmi2() {
     assert_eq!(problems::<RobotFmu>(), Vec::<String>::new());
+}
+
+/// The controller's `fmi2CompletedIntegratorStep` has nothing to do (no states, no events);
+/// the robot's catches up on a stop switch or a drive limit the master stepped over. Only
+/// the controller lets masters skip the call.
+#[test]
+fn only_the_controller_lets_masters_skip_completed_integrator_step() {
+    assert!(render::<ControllerFmu>().contains(r#"completedIntegratorStepNotNeeded="true""#));
+    assert!(render::<RobotFmu>().contains(r#"completedIntegratorStepNotNeeded="false""#));
 }

@@ -47,6 +47,10 @@ pub fn guid_of_interfaces(
     if let Some(me) = model_exchange {
         enc.u8(b'X');
         enc.u64(me.event_indicators as u64);
+        // Hashed only when set, so that the GUIDs of FMUs that do not set it stay as they were.
+        if me.completed_integrator_step_not_needed {
+            enc.u8(b'C');
+        }
     }
     format_guid(fnv1a_128(&enc.0))
 }

@@ -39,6 +39,10 @@ pub enum StepOutcome {
 pub struct ModelExchangeInfo {
     /// `numberOfEventIndicators`.
     pub event_indicators: usize,
+    /// `completedIntegratorStepNotNeeded`: the model does nothing in
+    /// `fmi2CompletedIntegratorStep` (it keeps the default
+    /// [`ModelExchange::completed_integrator_step`]), so a master may skip the call.
+    pub completed_integrator_step_not_needed: bool,
 }
 
 /// A model that the FMI 2.0 co-simulation layer can wrap.

@@ -33,10 +33,10 @@ pub fn render_generated<M: FmuModel>(generated: Option<&str>) -> String {
         generation_date_and_time: generated,
         variable_naming_convention: "structured",
         number_of_event_indicators: M::MODEL_EXCHANGE.map(|me| me.event_indicators),
-        model_exchange: M::MODEL_EXCHANGE.map(|_| ModelExchange {
+        model_exchange: M::MODEL_EXCHANGE.map(|me| ModelExchange {
             model_identifier: M::MODEL_IDENTIFIER,
             needs_execution_tool: false,
-            completed_integrator_step_not_needed: false,
+            completed_integrator_step_not_needed: me.completed_integrator_step_not_needed,
             can_be_instantiated_only_once_per_process: false,
             can_not_use_memory_management_functions: true,
             can_get_and_set_fmu_state: true,

@@ -241,27 +241,46 @@ fn without_event_indicators_the_stop_torque_is_the_piecewise_function_of_the_sta
     assert!(derivatives(&f)[7] < -10.0, "the stop acts at once");
 }
 
-/// A non-finite state (an integrator's trial step too long) is discarded: the master is
-/// asked for a shorter step, and the instance goes on from the states it had.
+/// A non-finite state (from a step the dynamics could not follow) is discarded: the master
+/// is asked for a smaller step, and the instance goes on from the states it had. Until
+/// finite states (or an FMU state) are set, its derivatives and event indicators are
+/// discarded too, so that a master that went on regardless gets no stale numbers.
 #[test]
 fn a_non_finite_state_is_discarded_and_the_states_are_kept() {
     let f = in_continuous_time(START, &[]);
     let (before, rates_before) = (states(&f), derivatives(&f));
+    let saved = f.snapshot();
+    let mut dx = vec![0.0; nx()];
+    let mut z = vec![0.0; R::MODEL_EXCHANGE.unwrap().event_indicators];
     for bad in [f64::NAN, f64::INFINITY, f64::NEG_INFINITY] {
         let mut x = before.clone();
         x[3] = bad;
         assert_eq!(set_states(&f, &x), fmi2Discard);
-        let message = format!("fmi2SetContinuousStates: x[3] (joint[4].angle) = {bad} discarded: not finite");
+        let message = format!(
+            "fmi2SetContinuousStates: x[3] (joint[4].angle) = {bad} is not finite: the state vector is discarded"
+        );
         assert!(f.last().contains(&message), "{}", f.last());
         assert_eq!(f.messages().last().unwrap().category, "logStatusDiscard");
         assert_eq!(f.state(), State::ContinuousTimeMode);
         assert_eq!(states(&f), before);
-        assert_eq!(derivatives(&f), rates_before);
+        assert_eq!(unsafe { me::get_derivatives::<R>(f.c, dx.as_mut_ptr(), dx.len()) }, fmi2Discard);
+        assert!(
+            f.last().contains("fmi2GetDerivatives: the last fmi2SetContinuousStates was discarded"),
+            "{}",
+            f.last()
+        );
+        assert_eq!(unsafe { me::get_event_indicators::<R>(f.c, z.as_mut_ptr(), z.len()) }, fmi2Discard);
     }
+    // Restoring an FMU state ends it, as finite states do.
+    assert_eq!(f.set_state(saved), fmi2OK);
+    assert_eq!(derivatives(&f), rates_before);
     let mut x = before.clone();
-    x[3] += 1e-3;
+    x[3] = f64::NAN;
+    assert_eq!(set_states(&f, &x), fmi2Discard);
+    x[3] = before[3] + 1e-3;
     assert_eq!(set_states(&f, &x), fmi2OK, "the retry with a finite state is taken");
     assert_eq!(states(&f), x);
+    assert_ne!(derivatives(&f), rates_before);
 }
 
 #[test]

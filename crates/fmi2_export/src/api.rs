@@ -476,6 +476,7 @@ pub unsafe fn set_fmu_state<M: FmuModel>(c: fmi2Component, fmu_state: fmi2FMUsta
                     _ => {
                         inst.model.clone_from(&snapshot.model);
                         inst.layer = snapshot.layer;
+                        inst.states_discarded = false;
                         fmi2OK
                     }
                 },

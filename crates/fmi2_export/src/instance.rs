@@ -60,6 +60,11 @@ pub struct Instance<M: FmuModel> {
     /// Model exchange: the nominal of each continuous state, in vector order (its length
     /// is the number of states); empty for co-simulation.
     pub(crate) nominals: Vec<f64>,
+    /// Model exchange: the last `fmi2SetContinuousStates` was discarded (a state not
+    /// finite), and no finite states, FMU state or reset came since. The instance is at its
+    /// earlier states, so its derivatives and event indicators are refused with
+    /// `fmi2Discard` too: a master that went on regardless gets no silently stale numbers.
+    pub(crate) states_discarded: bool,
 }
 
 /// How a master goes on from `Error` (FMI 2.0 allows both calls there): the end of every
@@ -86,7 +91,18 @@ impl<M: FmuModel> Instance<M> {
     ) -> Self {
         let state_tag = snapshot_tag(&guid);
         let layer = LayerState::fresh();
-        Instance { model, layer, logger, table, resource_dir, guid, state_tag, interface, nominals }
+        Instance {
+            model,
+            layer,
+            logger,
+            table,
+            resource_dir,
+            guid,
+            state_tag,
+            interface,
+            nominals,
+            states_discarded: false,
+        }
     }
 
     pub fn interface(&self) -> Interface {
@@ -319,6 +335,7 @@ impl<M: FmuModel> Instance<M> {
     pub fn reset(&mut self) -> fmi2Status {
         self.model = M::new();
         self.layer = LayerState::fresh();
+        self.states_discarded = false;
         fmi2Status::fmi2OK
     }
 

@@ -97,10 +97,11 @@ impl<M: ModelExchange> Instance<M> {
 
     /// `fmi2SetContinuousStates`: every value checked finite before any is written.
     ///
-    /// A non-finite state is what an integrator's trial step too long for the dynamics
-    /// gives, so it is discarded rather than an error: `fmi2Discard` asks a model-exchange
-    /// master for a shorter step (FMI 2.0, section 2.1.3), and the instance keeps its states
-    /// and its mode, as if the call had not been made.
+    /// A state that is not finite comes from an integrator's step the dynamics could not
+    /// follow, so it is discarded rather than an error: `fmi2Discard` asks a model-exchange
+    /// master to retry with a smaller step (FMI 2.0, section 2.1.3). The instance keeps its
+    /// earlier states and its mode, and refuses its derivatives and event indicators with
+    /// `fmi2Discard` until finite states are set ([`Instance::states_discarded`]).
     pub fn set_continuous_states(&mut self, x: &[f64]) -> fmi2Status {
         let call = Call::SetContinuousStates;
         if let Err(e) = self.check_count("nx", x.len(), self.state_count()) {
@@ -108,19 +109,37 @@ impl<M: ModelExchange> Instance<M> {
         }
         if let Some(k) = x.iter().position(|v| !v.is_finite()) {
             let name = self.state_name(k);
-            self.log(
-                fmi2Status::fmi2Discard,
-                Category::StatusDiscard,
+            self.states_discarded = true;
+            return self.discard(
+                call,
                 format_args!(
-                    "{}: x[{k}] ({name}) = {} discarded: not finite; the states are kept (retry with a shorter step)",
-                    call.name(),
+                    "x[{k}] ({name}) = {} is not finite: the state vector is discarded and the earlier states \
+                     are kept (retry with a smaller step)",
                     x[k]
                 ),
             );
-            return fmi2Status::fmi2Discard;
         }
+        self.states_discarded = false;
         self.model.set_continuous_states(x);
         fmi2OK
+    }
+
+    /// Refuses `call` with `fmi2Discard` while the last state vector was discarded.
+    fn refuse_after_discarded_states(&mut self, call: Call) -> Option<fmi2Status> {
+        self.states_discarded.then(|| {
+            self.discard(
+                call,
+                "the last fmi2SetContinuousStates was discarded (a state not finite), so the instance is still \
+                 at its earlier states: set finite states first (retry with a smaller step)",
+            )
+        })
+    }
+
+    /// Logs `"{fmi2Name}: {msg}"` under logStatusDiscard and returns `fmi2Discard`; the
+    /// instance stays in its state.
+    fn discard(&mut self, call: Call, msg: impl std::fmt::Display) -> fmi2Status {
+        self.log(fmi2Status::fmi2Discard, Category::StatusDiscard, format_args!("{}: {msg}", call.name()));
+        fmi2Status::fmi2Discard
     }
 
     /// The name of state `k` of the vector, for messages.
@@ -134,16 +153,31 @@ impl<M: ModelExchange> Instance<M> {
         if let Err(e) = self.check_count("nx", dx.len(), self.state_count()) {
             return self.fail(call, e);
         }
-        match self.model.derivatives(dx) {
-            Ok(()) => fmi2OK,
-            Err(e) => self.fail(call, e),
+        if let Some(status) = self.refuse_after_discarded_states(call) {
+            return status;
         }
+        if let Err(e) = self.model.derivatives(dx) {
+            return self.fail(call, e);
+        }
+        // Finite states whose derivatives are not (an overflow far outside the model's
+        // range): the model equations cannot be evaluated there, so a smaller step is asked.
+        if let Some(k) = dx.iter().position(|d| !d.is_finite()) {
+            let name = self.state_name(k);
+            return self.discard(
+                call,
+                format_args!("the derivative of x[{k}] ({name}) is {} here: retry with a smaller step", dx[k]),
+            );
+        }
+        fmi2OK
     }
 
     pub fn get_event_indicators(&mut self, z: &mut [f64]) -> fmi2Status {
         let n = M::MODEL_EXCHANGE.map_or(0, |i| i.event_indicators);
         if let Err(e) = self.check_count("ni", z.len(), n) {
             return self.fail(Call::GetEventIndicators, e);
+        }
+        if let Some(status) = self.refuse_after_discarded_states(Call::GetEventIndicators) {
+            return status;
         }
         self.model.event_indicators(z);
         fmi2OK

@@ -1,8 +1,10 @@
 //! Calls the robot FMU's `fmi2DoStep` (1 ms, one RK4 step) in a loop through the generic C
 //! API, for profilers: `AM100IB_CODE_PATH=baseline valgrind --tool=callgrind
-//! target/release/examples/profile_do_step`. What it counts beyond
-//! `examples/profile_dynamics` (per RK4 step) is the fixed cost of a communication step:
-//! the FMI layer and what the model does around the integration.
+//! target/release/examples/profile_do_step`; `STEPS=n` sets the number of steps (10 000).
+//! Every 20 steps the start is restored with `fmi2SetFMUstate`, as in the benchmarks. The
+//! difference between two runs (`STEPS=20000` and `STEPS=10000`) is the cost of 10 000
+//! doSteps and 500 restores; against `rk4_step` at the same 1 ms step it is the cost of a
+//! communication step beyond the integration (PERFORMANCE.md).
 use am100ib::robot::{physical_to_controller, Vec6};
 use fanuc_am100ib::robot_fmu::RobotFmu;
 use fmi2_export::types::fmi2Status::fmi2OK;

@@ -1,7 +1,9 @@
 //! Calls the dynamics in a loop, for profilers: `AM100IB_CODE_PATH=baseline valgrind
 //! --tool=callgrind target/release/examples/profile_dynamics` counts instructions per
-//! function, repeatably on a busy machine. Valgrind runs only the baseline compilation
-//! (see `crates/am100ib/src/cpu.rs`); the AVX2 one is measured with criterion (`benches/dynamics.rs`).
+//! function, repeatably on a busy machine. `STEPS=n` (10 000) and `STEP=h` (1e-4 s) set the
+//! number and length of the steps (`STEP=1e-3` matches `examples/profile_do_step`).
+//! Valgrind runs only the baseline compilation (see `crates/am100ib/src/cpu.rs`); the AVX2
+//! one is measured with criterion (`benches/dynamics.rs`).
 use am100ib::robot::{MotorInputs, RobotParams, RobotSystem, Vec6};
 use am100ib::sim::{rk4_step, State};
 
@@ -12,12 +14,14 @@ fn main() {
     // Back to the start every 20 steps, as in the benchmarks: 2 ms of motion stay far from
     // every hard stop, so each step is one plain RK4 step (left alone, the arm falls into
     // a stop within the second and the profile is of the contact pieces).
+    let setting = |name: &str, default: f64| std::env::var(name).ok().and_then(|s| s.parse().ok()).unwrap_or(default);
+    let (steps, h) = (setting("STEPS", 10_000.0) as usize, setting("STEP", 1e-4));
     let mut state = start;
-    for k in 0..10_000 {
+    for k in 0..steps {
         if k % 20 == 0 {
             state = start;
         }
-        state = rk4_step(&system, std::hint::black_box(&state), &inputs, 1e-4).unwrap();
+        state = rk4_step(&system, std::hint::black_box(&state), &inputs, h).unwrap();
     }
     println!("{:?}", state.q);
 }

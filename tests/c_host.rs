@@ -474,8 +474,10 @@ fn model_exchange_run(platform: Platform) -> String {
     let inputs =
         std::fs::read_to_string(format!("{ROOT}/tests/data/impact_run.txt")).expect("tests/data/impact_run.txt");
     for line in inputs.lines().filter(|l| !l.trim().is_empty() && !l.starts_with('#')) {
-        let (name, value) = line.split_once(' ').unwrap_or_else(|| panic!("impact_run.txt: {line:?}"));
-        let value: f64 = value.trim().parse().unwrap_or_else(|e| panic!("impact_run.txt: {line:?}: {e}"));
+        let [name, value] = line.split_whitespace().collect::<Vec<_>>()[..] else {
+            panic!("impact_run.txt: {line:?} is not \"variable value\"")
+        };
+        let value: f64 = value.parse().unwrap_or_else(|e| panic!("impact_run.txt: {line:?}: {e}"));
         plan += &format!("set {} {value}\n", vr(name));
     }
     let outputs = of::<RobotFmu>(Causality::Output);

@@ -398,3 +398,26 @@ fn in_model_exchange_the_torque_at_the_start_time_is_the_start_up_rules_whatever
     assert_eq!(unsafe { me::set_time::<C>(f.c, 0.0) }, fmi2OK);
     assert_eq!(f.get_real(&torques).1, at_start);
 }
+
+/// What `completedIntegratorStepNotNeeded="true"` promises: the call changes nothing and
+/// asks for no event, whatever the time and the inputs.
+#[test]
+fn in_model_exchange_completed_integrator_step_does_nothing() {
+    use fmi2_export::model_exchange as me;
+    type C = ControllerFmu;
+    assert!(C::MODEL_EXCHANGE.unwrap().completed_integrator_step_not_needed);
+    let f = Fmu::<C>::new_model_exchange("controller me");
+    f.init();
+    assert_eq!(unsafe { me::enter_continuous_time_mode::<C>(f.c) }, fmi2OK);
+    for (t, angle) in [(0.0, 0.0), (0.3, 0.1), (1.7, -0.4)] {
+        assert_eq!(unsafe { me::set_time::<C>(f.c, t) }, fmi2OK);
+        assert_eq!(f.set_real(&vrs::<C>("joint[{}].angle"), &[angle; 6]), fmi2OK);
+        let before = f.serialized_state();
+        let (mut enter, mut terminate) = (fmi2_export::types::fmi2True, fmi2_export::types::fmi2True);
+        let status = unsafe {
+            me::completed_integrator_step::<C>(f.c, fmi2_export::types::fmi2True, &mut enter, &mut terminate)
+        };
+        assert_eq!((status, enter, terminate), (fmi2OK, fmi2_export::types::fmi2False, fmi2_export::types::fmi2False));
+        assert_eq!(f.serialized_state(), before, "at t = {t} s");
+    }
+}

@@ -37,6 +37,9 @@ _IMPACT = impact_inputs()
 IMPACT_TORQUES = [_IMPACT[f"drive[{i}].torque"] for i in range(1, 7)]  # N.m on the motor shafts
 IMPACT_FRICTION = [_IMPACT[f"drive[{i}].friction"] for i in range(1, 7)]  # N.m
 PAYLOAD = {name: value for name, value in _IMPACT.items() if name.startswith("payload.")}
+# tests/c_host.rs sets every line: a line these runs did not take would make the two differ.
+_UNUSED = set(_IMPACT) - {f"drive[{i}].{q}" for i in range(1, 7) for q in ("torque", "friction")} - set(PAYLOAD)
+assert not _UNUSED, f"tests/data/impact_run.txt: inputs the FMPy runs do not set: {sorted(_UNUSED)}"
 SAVE_AT = 1.0
 
 

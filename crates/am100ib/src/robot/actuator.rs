@@ -74,7 +74,7 @@ impl std::fmt::Display for PeakTorqueError {
     fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
         write!(
             f,
-            "drive[{}].peakTorque = {} N.m: a drive needs a peak torque > 0 (a large value for no limit)",
+            "drive[{}].peakTorque = {} N.m: a drive needs a peak torque > 0 (for no limit, a large value; +inf in the library)",
             self.drive, self.value
         )
     }

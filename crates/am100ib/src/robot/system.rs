@@ -5,11 +5,13 @@
 //! [`RobotSystem::evaluate`] gives the accelerations and every quantity the FMU
 //! outputs for one state and one set of motor inputs; the integrator calls it.
 
+use super::crba::joint_inertia;
 use super::drive::{drive_state, DriveState, MotorInputs};
 use super::dynamics::DynamicModel;
-use super::forward_dynamics::forward_dynamics_crba;
 use super::hard_stops::{contacts, stop_torques_on, Contacts};
+use super::ldlt::ldlt_solve;
 use super::params::RobotParams;
+use super::rnea::rnea;
 use super::Vec6;
 
 /// A parameter set with the dynamic model built from it.
@@ -58,10 +60,46 @@ impl RobotSystem {
     /// `evaluate` when `contacts` are the state's own.
     #[inline(always)]
     pub fn evaluate_on(&self, contacts: &Contacts, q: &Vec6, v: &Vec6, inputs: &MotorInputs) -> Option<Evaluation> {
+        // forward_dynamics_crba, written out so that the drive train (the friction's tanh)
+        // comes between the mass matrix and the inverse dynamics: every number is computed as
+        // there, but in this order a 1 ms fmi2DoStep took 4 % less time than with the drive
+        // train first (PERFORMANCE.md). Written through a closure, the gain was gone.
+        let rot = self.model.rotations(q);
+        let inertia = joint_inertia(&self.model, &rot);
         let drive = drive_state(&self.params, v, inputs);
         let stop_torque = stop_torques_on(&self.params, contacts, q, v);
-        let a = forward_dynamics_crba(&self.model, q, v, &(drive.joint_torque + stop_torque))?;
+        let bias = rnea(&self.model, &rot, v, &Vec6::zeros(), &self.model.gravity);
+        let a = ldlt_solve(&inertia, &(drive.joint_torque + stop_torque - bias))?;
         let member_torque = drive.joint_torque - self.model.armature.component_mul(&a);
         Some(Evaluation { a, drive, stop_torque, member_torque })
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::robot::forward_dynamics::forward_dynamics_crba;
+    use crate::robot::test_support::pseudo_random_vec6;
+
+    /// `evaluate_on` writes out `forward_dynamics_crba` in another order (for speed): the
+    /// same accelerations to the bit, in and out of the hard stops.
+    #[test]
+    fn the_evaluation_s_accelerations_are_forward_dynamics_crba_to_the_bit() {
+        let system = RobotSystem::new(RobotParams::default());
+        let mut seed = 11u64;
+        let mut in_a_stop = 0;
+        for _ in 0..1000 {
+            let (q, v) = (pseudo_random_vec6(&mut seed, 3.0), pseudo_random_vec6(&mut seed, 3.0));
+            let inputs = MotorInputs {
+                drive_torque: pseudo_random_vec6(&mut seed, 5.0),
+                friction_torque: pseudo_random_vec6(&mut seed, 0.5),
+            };
+            let e = system.evaluate(&q, &v, &inputs).unwrap();
+            in_a_stop += (e.stop_torque != Vec6::zeros()) as usize;
+            let tau = e.drive.joint_torque + e.stop_torque;
+            let reference = forward_dynamics_crba(&system.model, &q, &v, &tau).unwrap();
+            assert_eq!(e.a.map(f64::to_bits), reference.map(f64::to_bits), "q = {q}, v = {v}");
+        }
+        assert!(in_a_stop > 100, "only {in_a_stop} of the states are in a stop");
     }
 }

@@ -150,6 +150,13 @@ impl<M: FmuModel> Instance<M> {
         fmi2Status::fmi2Error
     }
 
+    /// Discard `call`: log `"{fmi2Name}: {msg}"` under logStatusDiscard (always sent) and
+    /// return `fmi2Discard`; the caller decides the state.
+    pub fn discard(&mut self, call: Call, msg: impl Display) -> fmi2Status {
+        self.log(fmi2Status::fmi2Discard, Category::StatusDiscard, format_args!("{}: {msg}", call.name()));
+        fmi2Status::fmi2Discard
+    }
+
     /// The instance is corrupt (a panic inside the model): only
     /// `fmi2FreeInstance` remains.
     pub fn fatal(&mut self, call: Call, msg: impl Display) -> fmi2Status {
@@ -363,14 +370,10 @@ impl<M: FmuModel> Instance<M> {
             StepOutcome::Discarded { last_successful_time, reason } => {
                 self.layer.last_successful_time = last_successful_time;
                 self.layer.state = State::StepFailed;
-                self.log(
-                    fmi2Status::fmi2Discard,
-                    Category::StatusDiscard,
-                    format_args!(
-                        "fmi2DoStep: step from {time} by {step} discarded at {last_successful_time}: {reason}"
-                    ),
-                );
-                fmi2Status::fmi2Discard
+                self.discard(
+                    call,
+                    format_args!("step from {time} by {step} discarded at {last_successful_time}: {reason}"),
+                )
             }
         }
     }
@@ -385,12 +388,7 @@ impl<M: FmuModel> Instance<M> {
             3 => "fmi2Terminated is a Boolean status (use fmi2GetBooleanStatus)",
             _ => "unknown fmi2StatusKind",
         };
-        self.log(
-            fmi2Status::fmi2Discard,
-            Category::StatusDiscard,
-            format_args!("{}: status kind {kind} not available: {why}", call.name()),
-        );
-        fmi2Status::fmi2Discard
+        self.discard(call, format_args!("status kind {kind} not available: {why}"))
     }
 }
 

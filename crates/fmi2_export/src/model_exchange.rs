@@ -10,7 +10,6 @@
 
 use super::api::{enter, slice, slice_mut};
 use super::instance::Instance;
-use super::logging::Category;
 use super::model::{ModelExchange, StepEvent};
 use super::state_machine::{Call, State};
 use super::types::*;
@@ -133,13 +132,6 @@ impl<M: ModelExchange> Instance<M> {
                  at its earlier states: set finite states first (retry with a smaller step)",
             )
         })
-    }
-
-    /// Logs `"{fmi2Name}: {msg}"` under logStatusDiscard and returns `fmi2Discard`; the
-    /// instance stays in its state.
-    fn discard(&mut self, call: Call, msg: impl std::fmt::Display) -> fmi2Status {
-        self.log(fmi2Status::fmi2Discard, Category::StatusDiscard, format_args!("{}: {msg}", call.name()));
-        fmi2Status::fmi2Discard
     }
 
     /// The name of state `k` of the vector, for messages.

@@ -24,7 +24,6 @@ from fmpy import extract, read_model_description
 from fmpy.fmi2 import FMU2Slave
 
 
-
 def impact_inputs():
     """The impact run's inputs, {variable: value}, from tests/data/impact_run.txt (shared with
     tests/c_host.rs)."""

@@ -40,6 +40,8 @@ from xml.sax.saxutils import quoteattr
 HERE = pathlib.Path(__file__).resolve().parent
 sys.path.insert(0, str(HERE.parent / "examples" / "python"))
 import closed_loop  # noqa: E402
+sys.path.insert(0, str(HERE.parent))
+from tools.identify.ssv import BASE_UNITS, base_unit_exponents, read_parameter_set  # noqa: E402
 from closed_loop import (ANGLES, DWELL_AFTER, DWELL_BEFORE, INITIAL_ANGLES, ROBOT_OUTPUTS,  # noqa: E402
                          SPEEDS, STEP, TORQUES, FmuController, experiment_poses)
 
@@ -92,25 +94,17 @@ def variant_names():
     return sorted(p.stem for p in VARIANTS.glob("*.ssv"))
 
 
-def read_variant(variant=DEFAULT_VARIANT):
-    """(name, {parameter: value}) of a variant's .ssv (Reals and Integers, in file order); raises
-    ValueError saying what to do when there is no such file or it is not a ParameterSet."""
-    from xml.etree import ElementTree
+def read_variant(variant=DEFAULT_VARIANT, with_dimensions=False):
+    """(name, {parameter: value}) of a variant's .ssv (Reals and Integers, in file order; a Real
+    given with a unit converted to SI, tools/identify/ssv.py); with `with_dimensions`, also the
+    base-unit exponents of those given with a unit. Raises ValueError saying what to do when
+    there is no such file or it is not a ParameterSet."""
     path = variant_path(variant)
     if not path.is_file():
         raise ValueError(f"variant {variant}: no {path}; the shipped variants are {', '.join(variant_names())} "
                          "(ssp/variants/), or give the path of a .ssv file")
-    root = ElementTree.parse(path).getroot()
-    if root.tag != f"{{{SSV_NS}}}ParameterSet":
-        raise ValueError(f"{path} is not an SSP 1.0 ParameterSet (root element {root.tag})")
-    values = {}
-    for p in root.iterfind(f"{{{SSV_NS}}}Parameters/{{{SSV_NS}}}Parameter"):
-        real, integer = p.find(f"{{{SSV_NS}}}Real"), p.find(f"{{{SSV_NS}}}Integer")
-        if real is None and integer is None:
-            raise ValueError(f"{path}: parameter {p.get('name')} is neither Real nor Integer (FMPy cannot set Booleans "
-                             "from a parameter set, docs/masters.md)")
-        values[p.get("name")] = float(real.get("value")) if real is not None else int(integer.get("value"))
-    return root.get("name"), values
+    name, values, dimensions = read_parameter_set(path, integers=True)
+    return (name, values, dimensions) if with_dimensions else (name, values)
 
 
 def parameters(no, variant=DEFAULT_VARIANT, override=1.0, dwell_before=DWELL_BEFORE, dwell_after=DWELL_AFTER):
@@ -129,9 +123,10 @@ def parameters(no, variant=DEFAULT_VARIANT, override=1.0, dwell_before=DWELL_BEF
 def check_variant(robot_fmu, controller_fmu, variant=DEFAULT_VARIANT):
     """Raises ValueError, naming it, for a name of the variant that is not a parameter of both
     FMUs (the robot's parameter table): each master would skip it on one FMU or on both without a
-    word, or with a warning among twenty (docs/masters.md)."""
+    word, or with a warning among twenty (docs/masters.md); and for a value given in a unit of
+    another dimension than the parameter's (deg for a length, say)."""
     from fmpy import read_model_description
-    _, values = read_variant(variant)
+    _, values, dimensions = read_variant(variant, with_dimensions=True)
     shared = None
     for path in (robot_fmu, controller_fmu):
         names = {v.name for v in read_model_description(str(path)).modelVariables if v.causality == "parameter"}
@@ -141,6 +136,15 @@ def check_variant(robot_fmu, controller_fmu, variant=DEFAULT_VARIANT):
         raise ValueError(f"{variant_path(variant)}: {', '.join(unknown)} is not a parameter of both the robot FMU and "
                          "the controller FMU; a variant sets the robot's parameters (the FMUs' documentation lists "
                          "them, e.g. payload.mass, gravity.z, drive[2].viscous)")
+    robot = read_model_description(str(robot_fmu))
+    variables = {v.name: v for v in robot.modelVariables}
+    for name, exponents in dimensions.items():
+        theirs, scale = base_unit_exponents(robot, variables[name])
+        if exponents != theirs or scale != (1.0, 0.0):
+            given = " ".join(f"{b}^{e}" for b, e in zip(BASE_UNITS, exponents) if e) or "dimensionless"
+            wanted = " ".join(f"{b}^{e}" for b, e in zip(BASE_UNITS, theirs) if e) or "dimensionless"
+            raise ValueError(f"{variant_path(variant)}: {name} is given in a unit of {given}, but the FMU's "
+                             f"{name} is in {variables[name].unit} ({wanted}); give it in a unit of that dimension")
 
 
 def ssv(set_name, values):
@@ -233,7 +237,13 @@ def main(argv=None):
         check_variant(a.robot_fmu, a.controller_fmu, a.variant)
     except ValueError as e:
         p.error(str(e))
-    print(generate(a.robot_fmu, a.controller_fmu, a.out, a.experiment, variant=a.variant))
+    from fmpy.fmi1 import FMICallException
+    try:
+        print(generate(a.robot_fmu, a.controller_fmu, a.out, a.experiment, variant=a.variant))
+    except FMICallException as e:
+        # The FMU has logged why (above); the call that failed says where.
+        p.error(f"the controller FMU refused the parameter set of variant {a.variant} ({str(e).rstrip('.')}); its message above says "
+                "which value and why")
 
 
 if __name__ == "__main__":

@@ -302,6 +302,35 @@ def test_the_shipped_variants_are_ssp_parameter_sets_of_the_robots_parameters(va
         generate.generate(fmu_path, controller_fmu, tmp_path / "typo.ssp", variant=str(typo))
 
 
+def test_a_variant_s_values_in_other_units_are_converted_or_refused(fmu_path, controller_fmu, tmp_path):
+    import generate
+
+    def variant(value, unit, base):
+        path = tmp_path / f"{unit}-{base.split('=')[0]}.ssv"
+        path.write_text(f"""<?xml version="1.0" encoding="UTF-8"?>
+<ssv:ParameterSet xmlns:ssv="http://ssp-standard.org/SSP1/SystemStructureParameterValues"
+    xmlns:ssc="http://ssp-standard.org/SSP1/SystemStructureCommon" version="1.0" name="mine">
+  <ssv:Parameters>
+    <ssv:Parameter name="joint[2].upperLimit"><ssv:Real value="{value}" unit="{unit}"/></ssv:Parameter>
+  </ssv:Parameters>
+  <ssv:Units><ssc:Unit name="deg"><ssc:BaseUnit {base} factor="0.017453292519943295"/></ssc:Unit></ssv:Units>
+</ssv:ParameterSet>
+""")
+        return str(path)
+
+    # SSP 1.0's unit attribute: 75 deg is set as 75 pi/180 rad, the FMU's unit.
+    in_degrees = variant(75, "deg", 'rad="1"')
+    generate.check_variant(fmu_path, controller_fmu, in_degrees)
+    assert generate.read_variant(in_degrees)[1] == {"joint[2].upperLimit": pytest.approx(math.radians(75), rel=1e-15)}
+    # A unit of another dimension, or one the set does not define, is refused by name.
+    with pytest.raises(ValueError, match=r"joint\[2\]\.upperLimit is given in a unit of m\^1, but the FMU's "
+                                         r"joint\[2\]\.upperLimit is in rad"):
+        generate.check_variant(fmu_path, controller_fmu, variant(75, "deg", 'm="1"'))
+    with pytest.raises(ValueError, match=r"joint\[2\]\.upperLimit is given in unit 'grad', which the set's "
+                                         r"ssv:Units do not define \(defined: deg\)"):
+        generate.read_variant(variant(75, "grad", 'rad="1"'))
+
+
 @pytest.mark.parametrize("master", ["fmpy", "libcosim"])
 @pytest.mark.parametrize("variant", ["floor", "payload6kg", "ceiling"])
 def test_each_variant_known_to_both_reaches_the_stop_pose(variant_runs, variant, master):

@@ -667,8 +667,10 @@ fn non_finite_reals_reach_the_model_which_refuses() {
 fn messages_carry_the_instance_name_even_with_percent_signs() {
     let name = "robot %s %n %d 100%";
     let fmu = Fmu::new(name);
-    fmu.refused(fmu.debug_logging(true, &["log%sBogus%n"]), &["unknown log category \"log%sBogus%n\""]);
+    assert_eq!(fmu.debug_logging(true, &["logStatusWarning"]), fmi2OK);
+    assert_eq!(fmu.debug_logging(true, &["log%sBogus%n"]), fmi2Status::fmi2Warning);
     let m = fmu.messages().pop().unwrap();
+    assert!(m.text.contains("unknown log category \"log%sBogus%n\""), "{}", m.text);
     assert_eq!(m.instance, name);
     assert!(m.text.starts_with("fmi2SetDebugLogging: "));
 }
@@ -717,9 +719,22 @@ fn errors_are_always_sent_debug_messages_only_when_enabled() {
 }
 
 #[test]
-fn unknown_log_category_is_an_error_naming_it() {
+fn a_misspelt_log_category_is_a_warning_naming_it_that_changes_nothing() {
     let fmu = in_state(State::StepComplete);
-    fmu.refused(fmu.debug_logging(true, &["logCalls", "logEverything"]), &["unknown log category \"logEverything\""]);
+    assert_eq!(fmu.debug_logging(true, &["logStatusWarning"]), fmi2OK);
+    assert_eq!(fmu.debug_logging(true, &["logCalls", "logEverything"]), fmi2Status::fmi2Warning);
+    let last = fmu.messages().last().cloned().expect("a warning must be logged");
+    assert_eq!((last.status, last.category.as_str()), (fmi2Status::fmi2Warning, "logStatusWarning"));
+    for needle in [
+        "fmi2SetDebugLogging: unknown log category \"logEverything\" (known: logStatusWarning",
+        "no category was changed",
+    ] {
+        assert!(last.text.contains(needle), "message {:?} lacks {needle:?}", last.text);
+    }
+    // The instance goes on, and logCalls, named beside the typo, stayed off.
+    fmu.clear();
+    assert_eq!(fmu.step(0.0, 0.1), fmi2OK);
+    assert!(fmu.messages().iter().all(|m| m.category != "logCalls"), "{:?}", fmu.messages());
 }
 
 // ---------------------------------------------------------------------------

@@ -248,6 +248,7 @@ pub struct Stats {
     pub sequences: u64,
     pub calls: u64,
     pub ok: u64,
+    pub warning: u64,
     pub discard: u64,
     pub error: u64,
     pub instantiated: u64,
@@ -260,6 +261,7 @@ impl Stats {
         self.sequences += o.sequences;
         self.calls += o.calls;
         self.ok += o.ok;
+        self.warning += o.warning;
         self.discard += o.discard;
         self.error += o.error;
         self.instantiated += o.instantiated;
@@ -330,6 +332,8 @@ impl<M: Fuzzed> Run<M> {
         self.stats.calls += 1;
         match status {
             fmi2OK => self.stats.ok += 1,
+            // Only fmi2SetDebugLogging warns (a category it does not know; nothing changed).
+            fmi2Warning => self.stats.warning += 1,
             fmi2Discard => self.stats.discard += 1,
             fmi2Error => self.stats.error += 1,
             other => self.fail(&format!("{name} returned {other:?}")),
@@ -344,7 +348,8 @@ impl<M: Fuzzed> Run<M> {
         if state == State::Fatal {
             self.fail(&format!("{name}: the instance became Fatal: {:?}", slot.log.last()));
         }
-        if status != fmi2OK {
+        // A warning is logged only while logStatusWarning is on, which the calls switch.
+        if status != fmi2OK && status != fmi2Warning {
             let last = slot.log.last();
             if last.as_ref().map(|m| m.status) != Some(status) {
                 self.fail(&format!("{name} returned {status:?} without logging why (last message {last:?})"));

@@ -243,7 +243,16 @@ pub unsafe fn set_debug_logging<M: FmuModel>(
             let names: Vec<&CStr> = cats.iter().map(|&p| CStr::from_ptr(p)).collect();
             match inst.logger.set_debug_logging(logging_on != 0, &names) {
                 Ok(()) => fmi2OK,
-                Err(e) => inst.fail(call, e),
+                // A misspelt category should not end the simulation (fmi2Error would leave only
+                // fmi2Reset): nothing is changed, and the message lists the known names.
+                Err(e) => {
+                    inst.log(
+                        fmi2Status::fmi2Warning,
+                        Category::StatusWarning,
+                        format_args!("{}: {e}; no category was changed, call again with known names", call.name()),
+                    );
+                    fmi2Status::fmi2Warning
+                }
             }
         },
     )

@@ -312,7 +312,13 @@ impl std::fmt::Display for RestoreError {
             RestoreError::NotFinite { name, value } => write!(f, "{name} = {value} is not finite"),
             RestoreError::NotOfType { name, value, expected } => {
                 let article = if *expected == VarType::Integer { "an" } else { "a" };
-                write!(f, "{name}: {value} is not {article} {expected:?}")
+                // A corrupt state holds any bit pattern: a huge number in scientific notation,
+                // not its 300 digits.
+                if value.abs() >= 1e16 {
+                    write!(f, "{name}: {value:e} is not {article} {expected:?}")
+                } else {
+                    write!(f, "{name}: {value} is not {article} {expected:?}")
+                }
             }
             RestoreError::Refused(e) => e.fmt(f),
         }
@@ -1150,6 +1156,10 @@ mod tests {
             .unwrap_err()
             .to_string()
             .contains("mode: 0.5 is not an Integer"));
+        // A corrupt state's huge number is shown in scientific notation, not in 301 digits.
+        bytes[0..8].copy_from_slice(&(-5.486e300f64).to_le_bytes());
+        let e = t.deserialize(&bytes, &mut Model::default()).unwrap_err().to_string();
+        assert!(e.contains("mode: -5.486e300 is not an Integer"), "{e}");
         let e = t.deserialize(&bytes[..bytes.len() - 1], &mut Model::default()).unwrap_err().to_string();
         assert!(e.contains("expected"), "{e}");
     }

@@ -127,13 +127,19 @@ def experiment(robot_fmu, no, controller_fmu=None, out=pathlib.Path("results"), 
     files = [out / f"experiment{no:02d}.{ext}" for ext in ("csv", "png", "html")]
     write_csv(result, files[0])
     plot(result, files[1], title(no, kind))
-    if replay_page:
+    import replay
+    # Without the viewer's bundle the run's other results are still worth having: say so, go on.
+    missing_bundle = replay_page and not replay.BUNDLE.is_file()
+    if replay_page and not missing_bundle:
         write_replay(result, robot_fmu, files[2], no, kind)
     s = summary(result, stop, no, kind)
     if not quiet:
         print_summary(s)
-        shown = files if replay_page else files[:2]
+        shown = files if replay_page and not missing_bundle else files[:2]
         print("  results in " + ", ".join(str(f) for f in shown))
+        if missing_bundle:
+            print(f"  no 3D replay page: {replay.BUNDLE} is not built (run build/replay, then "
+                  f"examples/python/replay.py ROBOT_FMU {files[0]})")
     return s
 
 
@@ -148,7 +154,10 @@ def main(argv=None, prog=None):
         closed_loop.check_fmus(a.robot_fmu, a.controller_fmu)
     except ValueError as e:
         p.error(str(e))
-    experiment(a.robot_fmu, a.experiment, a.controller_fmu, pathlib.Path(a.out))
+    out = pathlib.Path(a.out)
+    if out.exists() and not out.is_dir():
+        p.error(f"--out {out} is a file; give a folder (it is made if missing)")
+    experiment(a.robot_fmu, a.experiment, a.controller_fmu, out)
 
 
 if __name__ == "__main__":

@@ -78,8 +78,13 @@ def bundle():
 
 
 def urdf_of(robot_fmu):
-    with zipfile.ZipFile(robot_fmu) as z:
-        return z.read(URDF_IN_FMU).decode()
+    """The URDF the robot FMU ships; ValueError saying so for any other file."""
+    try:
+        with zipfile.ZipFile(robot_fmu) as z:
+            return z.read(URDF_IN_FMU).decode()
+    except (zipfile.BadZipFile, KeyError):
+        raise ValueError(f"{robot_fmu} is not the robot FMU (no {URDF_IN_FMU} in it): give the robot FMU, "
+                         "target/fmu/FanucAM100iB.fmu, then the result CSV") from None
 
 
 def page(result, urdf, title):
@@ -102,8 +107,15 @@ def write(result, robot_fmu, path, title):
 
 
 def read_csv(path):
-    """A result CSV of build/demo (header line, then rows) as a structured array."""
-    return np.genfromtxt(path, delimiter=",", names=True, deletechars="", dtype=np.float64)
+    """A result CSV of build/demo (header line, then rows) as a structured array; ValueError
+    for a file without a header and rows of numbers."""
+    try:
+        result = np.genfromtxt(path, delimiter=",", names=True, deletechars="", dtype=np.float64)
+    except (ValueError, IndexError, UnicodeDecodeError) as e:
+        raise ValueError(f"not a result CSV (a header line, then rows of numbers): {e}") from None
+    if result.dtype.names is None or result.size < 2:
+        raise ValueError("not a result CSV with at least two rows under its header line")
+    return np.atleast_1d(result)
 
 
 def main(argv=None):
@@ -118,7 +130,14 @@ def main(argv=None):
         if not pathlib.Path(f).is_file():
             p.error(f"{f} does not exist (build/demo builds the FMU and writes results/experiment01.csv)")
     out = a.out or str(pathlib.Path(a.result_csv).with_suffix(".html"))
-    result = read_csv(a.result_csv)
+    try:
+        urdf_of(a.robot_fmu)
+    except ValueError as e:
+        p.error(str(e))
+    try:
+        result = read_csv(a.result_csv)
+    except ValueError as e:
+        p.error(f"{a.result_csv}: {e}")
     try:
         written = write(result, a.robot_fmu, out, a.title or f"Fanuc AM100iB: {pathlib.Path(a.result_csv).stem}")
     except ValueError as e:

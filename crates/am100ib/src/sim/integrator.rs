@@ -197,63 +197,67 @@ fn locate_switch(
     Some((hi, past))
 }
 
-/// One RK4 step of length `h` from `state`, through any hard-stop switch on the way.
-/// `None` if an evaluation failed (singular inertia).
-pub fn rk4_step(system: &RobotSystem, state: &State, inputs: &MotorInputs, h: f64) -> Option<State> {
-    step(system, &mut contacts_of(system, state), state, &HeldInputs::new(system, inputs), h, &rate)
+crate::cpu::multiversion! {
+    /// One RK4 step of length `h` from `state`, through any hard-stop switch on the way.
+    /// `None` if an evaluation failed (singular inertia).
+    pub fn rk4_step(system: &RobotSystem, state: &State, inputs: &MotorInputs, h: f64) -> Option<State> {
+        step(system, &mut contacts_of(system, state), state, &HeldInputs::new(system, inputs), h, &rate)
+    }
 }
 
-/// Integrate `state` from `t` to `t_end` with steps of at most `h`. On failure the
-/// state is left as it was at the returned [`Diverged::time`]; the caller decides
-/// whether to keep it or restore the state from before the call.
-pub fn advance(
-    system: &RobotSystem,
-    state: &mut State,
-    t: f64,
-    t_end: f64,
-    h: f64,
-    inputs: &MotorInputs,
-) -> Result<(), Diverged> {
-    let span = t_end - t;
-    if span <= 0.0 {
-        return Ok(());
-    }
-    let n = ((span / h) - 1e-9).ceil().max(1.0);
-    if !(n <= MAX_SUBSTEPS as f64) {
-        return Err(Diverged {
-            time: t,
-            reason: format!(
-                "a step of {span} s would take {n:e} RK4 steps of solver.step = {h} s, more than {MAX_SUBSTEPS}: use a shorter communication step"
-            ),
-        });
-    }
-    let n = n as u64;
-    let held = HeldInputs::new(system, inputs);
-    let mut contacts = contacts_of(system, state);
-    for k in 0..n {
-        let t_k = t + k as f64 * h;
-        let length = if k + 1 == n { t_end - t_k } else { h };
-        let next = step(system, &mut contacts, state, &held, length, &rate)
-            .ok_or_else(|| Diverged { time: t_k, reason: "the inertia matrix is not positive definite".into() })?;
-        if !next.is_finite() {
-            return Err(Diverged {
-                time: t_k,
-                reason: format!("the state became non-finite in the step from t = {t_k} s"),
-            });
+crate::cpu::multiversion! {
+    /// Integrate `state` from `t` to `t_end` with steps of at most `h`. On failure the
+    /// state is left as it was at the returned [`Diverged::time`]; the caller decides
+    /// whether to keep it or restore the state from before the call.
+    pub fn advance(
+        system: &RobotSystem,
+        state: &mut State,
+        t: f64,
+        t_end: f64,
+        h: f64,
+        inputs: &MotorInputs,
+    ) -> Result<(), Diverged> {
+        let span = t_end - t;
+        if span <= 0.0 {
+            return Ok(());
         }
-        if let Some(i) = next.v.iter().position(|w| w.abs() > DIVERGENCE_SPEED) {
+        let n = ((span / h) - 1e-9).ceil().max(1.0);
+        if !(n <= MAX_SUBSTEPS as f64) {
             return Err(Diverged {
-                time: t_k,
+                time: t,
                 reason: format!(
-                    "joint {} speed {} rad/s exceeds {DIVERGENCE_SPEED} rad/s in the step from t = {t_k} s: the motion diverged",
-                    i + 1,
-                    next.v[i]
+                    "a step of {span} s would take {n:e} RK4 steps of solver.step = {h} s, more than {MAX_SUBSTEPS}: use a shorter communication step"
                 ),
             });
         }
-        *state = next;
+        let n = n as u64;
+        let held = HeldInputs::new(system, inputs);
+        let mut contacts = contacts_of(system, state);
+        for k in 0..n {
+            let t_k = t + k as f64 * h;
+            let length = if k + 1 == n { t_end - t_k } else { h };
+            let next = step(system, &mut contacts, state, &held, length, &rate)
+                .ok_or_else(|| Diverged { time: t_k, reason: "the inertia matrix is not positive definite".into() })?;
+            if !next.is_finite() {
+                return Err(Diverged {
+                    time: t_k,
+                    reason: format!("the state became non-finite in the step from t = {t_k} s"),
+                });
+            }
+            if let Some(i) = next.v.iter().position(|w| w.abs() > DIVERGENCE_SPEED) {
+                return Err(Diverged {
+                    time: t_k,
+                    reason: format!(
+                        "joint {} speed {} rad/s exceeds {DIVERGENCE_SPEED} rad/s in the step from t = {t_k} s: the motion diverged",
+                        i + 1,
+                        next.v[i]
+                    ),
+                });
+            }
+            *state = next;
+        }
+        Ok(())
     }
-    Ok(())
 }
 
 #[cfg(test)]

@@ -8,14 +8,20 @@
 //! quadrant and sign chosen by bit masks), which LLVM turns into packed SSE2 or AVX
 //! instructions: about half the time (`PERFORMANCE.md`).
 //!
+//! RK4's stages 2-4 take their sines and cosines from stage 1's by the addition theorem
+//! (`angle_sum`: the stages' angles differ from the step's by a few milliradians), a third
+//! of a full `sin_cos`.
+//!
 //! Being our own code rather than the platform's libm, they also give the same bits on
 //! every platform, for finite arguments (and for angles below 1e5 rad: larger ones take
 //! the platform's `sin_cos`). Accuracy (tests in each file): `sin_cos` within 1 ulp of
 //! glibc's, `tanh` within about 2.5 ulp of the exact value (worst found: 2.52).
 
+mod angle_sum;
 mod sin_cos;
 mod tanh;
 
+pub use angle_sum::{sin_cos_of_sum, INCREMENT_LIMIT};
 pub use sin_cos::sin_cos;
 pub use tanh::tanh;
 

@@ -88,6 +88,16 @@ impl JointRotations {
     pub fn joint(&self, i: usize) -> AxisRotation {
         AxisRotation { axis: JOINT_AXES[i].axis, sin: self.sin[i], cos: self.cos[i] }
     }
+
+    /// The rotations at the physical angles `q + d`, these being those at `q`: by the
+    /// addition theorem ([`crate::math::sin_cos_of_sum`]), `None` when some `|d|` is beyond
+    /// [`crate::math::INCREMENT_LIMIT`] (then [`DynamicModel::rotations`] of the new angles).
+    #[inline(always)]
+    pub fn turned_by(&self, d: &Vec6) -> Option<JointRotations> {
+        let signed: [f64; N_JOINTS] = std::array::from_fn(|i| JOINT_AXES[i].sign * d[i]);
+        let (sin, cos) = crate::math::sin_cos_of_sum(&self.sin, &self.cos, &signed)?;
+        Some(JointRotations { sin, cos })
+    }
 }
 
 impl DynamicModel {

@@ -7,7 +7,7 @@
 
 use super::crba::joint_inertia;
 use super::drive::{drive_state, DriveState, MotorInputs};
-use super::dynamics::DynamicModel;
+use super::dynamics::{DynamicModel, JointRotations};
 use super::hard_stops::{contacts, stop_torques_on, Contacts};
 use super::ldlt::ldlt_solve;
 use super::params::RobotParams;
@@ -60,11 +60,25 @@ impl RobotSystem {
     /// `evaluate` when `contacts` are the state's own.
     #[inline(always)]
     pub fn evaluate_on(&self, contacts: &Contacts, q: &Vec6, v: &Vec6, inputs: &MotorInputs) -> Option<Evaluation> {
+        self.evaluate_with(&self.model.rotations(q), contacts, q, v, inputs)
+    }
+
+    /// [`evaluate_on`](Self::evaluate_on) with the joint rotations of `q` given (the
+    /// integrator's stages 2-4 turn those of stage 1, see [`JointRotations::turned_by`]).
+    #[inline(always)]
+    pub fn evaluate_with(
+        &self,
+        rot: &JointRotations,
+        contacts: &Contacts,
+        q: &Vec6,
+        v: &Vec6,
+        inputs: &MotorInputs,
+    ) -> Option<Evaluation> {
         // forward_dynamics_crba, written out so that the drive train (the friction's tanh)
         // comes between the mass matrix and the inverse dynamics: every number is computed as
         // there, but in this order a 1 ms fmi2DoStep took 4 % less time than with the drive
         // train first (PERFORMANCE.md). Written through a closure, the gain was gone.
-        let rot = self.model.rotations(q);
+        let rot = *rot;
         let inertia = joint_inertia(&self.model, &rot);
         let drive = drive_state(&self.params, v, inputs);
         let stop_torque = stop_torques_on(&self.params, contacts, q, v);

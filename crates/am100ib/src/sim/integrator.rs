@@ -29,6 +29,7 @@
 
 use super::state::{HeldInputs, Rate, State};
 use crate::robot::drive::MotorInputs;
+use crate::robot::dynamics::JointRotations;
 use crate::robot::hard_stops::{contact_margin, contacts, Contacts};
 use crate::robot::system::RobotSystem;
 use crate::sim::stability::{contact_rate, CONTACT_RESOLUTION};
@@ -79,9 +80,30 @@ crate::cpu::multiversion! {
     /// instruction cache, fetched again at every step; its speed then changed by 20 %
     /// with where the linker put it.
     #[inline(never)]
-    fn rate(system: &RobotSystem, contacts: &Contacts, state: &State, held: &HeldInputs) -> Option<Rate> {
-        Rate::of(system, contacts, state, held)
+    fn rate(
+        system: &RobotSystem,
+        contacts: &Contacts,
+        state: &State,
+        rotations: &JointRotations,
+        held: &HeldInputs,
+    ) -> Option<Rate> {
+        Rate::of(system, contacts, state, rotations, held)
     }
+}
+
+/// The signature of [`rate`] (and of [`Rate::of`], the baseline compilation the tests
+/// compare it with).
+trait Rates: Fn(&RobotSystem, &Contacts, &State, &JointRotations, &HeldInputs) -> Option<Rate> {}
+impl<F: Fn(&RobotSystem, &Contacts, &State, &JointRotations, &HeldInputs) -> Option<Rate>> Rates for F {}
+
+/// The stage `from + h k` and its joint rotations, turned from `base`, those of `from`
+/// (the angles move by `h k.q`, a few milliradians at most in a step), or computed anew
+/// when the step moves them too far for that.
+#[inline(always)]
+fn stage(system: &RobotSystem, from: &State, base: &JointRotations, h: f64, k: &Rate) -> (State, JointRotations) {
+    let at = from.advanced(h, k);
+    let rotations = base.turned_by(&(k.q * h)).unwrap_or_else(|| system.model.rotations(&at.q));
+    (at, rotations)
 }
 
 /// One RK4 step of length `h` with the rates of `rate`, the stops held on `contacts`.
@@ -93,12 +115,16 @@ fn rk4(
     state: &State,
     held: &HeldInputs,
     h: f64,
-    rate: &impl Fn(&RobotSystem, &Contacts, &State, &HeldInputs) -> Option<Rate>,
+    rate: &impl Rates,
 ) -> Option<State> {
-    let k1 = rate(system, contacts, state, held)?;
-    let k2 = rate(system, contacts, &state.advanced(0.5 * h, &k1), held)?;
-    let k3 = rate(system, contacts, &state.advanced(0.5 * h, &k2), held)?;
-    let k4 = rate(system, contacts, &state.advanced(h, &k3), held)?;
+    let r1 = system.model.rotations(&state.q);
+    let k1 = rate(system, contacts, state, &r1, held)?;
+    let (s2, r2) = stage(system, state, &r1, 0.5 * h, &k1);
+    let k2 = rate(system, contacts, &s2, &r2, held)?;
+    let (s3, r3) = stage(system, state, &r1, 0.5 * h, &k2);
+    let k3 = rate(system, contacts, &s3, &r3, held)?;
+    let (s4, r4) = stage(system, state, &r1, h, &k3);
+    let k4 = rate(system, contacts, &s4, &r4, held)?;
     Some(state.advanced(h, &Rate::rk4_mean(&k1, &k2, &k3, &k4)))
 }
 
@@ -117,7 +143,7 @@ fn step(
     state: &State,
     held: &HeldInputs,
     h: f64,
-    rates: &impl Fn(&RobotSystem, &Contacts, &State, &HeldInputs) -> Option<Rate>,
+    rates: &impl Rates,
 ) -> Option<State> {
     let mut from = *state;
     let mut done = 0.0;
@@ -163,7 +189,7 @@ fn locate_switch(
     held: &HeldInputs,
     h: f64,
     trial: State,
-    rate: &impl Fn(&RobotSystem, &Contacts, &State, &HeldInputs) -> Option<Rate>,
+    rate: &impl Rates,
 ) -> Option<(f64, State)> {
     let margin = |s: &State| contact_margin(&system.params, contacts, &s.q, &s.v);
     // Bracket [lo, hi]: on the branches at lo, off them at hi. The margin guides the

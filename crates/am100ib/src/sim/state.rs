@@ -1,6 +1,7 @@
 //! What the integrator carries from step to step.
 
 use crate::robot::drive::MotorInputs;
+use crate::robot::dynamics::JointRotations;
 use crate::robot::hard_stops::Contacts;
 use crate::robot::motor::CurrentLoad;
 use crate::robot::system::{Evaluation, RobotSystem};
@@ -102,10 +103,16 @@ impl HeldInputs {
 
 impl Rate {
     /// The rate of change of `state` under `held` inputs, the hard stops held on the
-    /// branches `contacts`.
+    /// branches `contacts`; `rotations` are the joint rotations of `state.q`.
     #[inline(always)]
-    pub fn of(system: &RobotSystem, contacts: &Contacts, state: &State, held: &HeldInputs) -> Option<Rate> {
-        let e = system.evaluate_on(contacts, &state.q, &state.v, &held.motor)?;
+    pub fn of(
+        system: &RobotSystem,
+        contacts: &Contacts,
+        state: &State,
+        rotations: &JointRotations,
+        held: &HeldInputs,
+    ) -> Option<Rate> {
+        let e = system.evaluate_with(rotations, contacts, &state.q, &state.v, &held.motor)?;
         Some(Rate::from_evaluation(&e, state, held))
     }
 

@@ -7,9 +7,9 @@
 //! `joint[i].speed` and `joint[i].acceleration`), then the five energy integrals of
 //! `sim::State` (`drives.energy`, `friction.energy`, `stops.work`,
 //! `drives.electricalEnergy`, `drives.copperLoss`, derivatives `der(...)`). The
-//! derivatives are [`Rate::of`], the rates the co-simulation integrator integrates, so
-//! both interfaces integrate the same equations; every energy book of co-simulation is a
-//! state here, none is co-simulation only.
+//! derivatives are [`Rate::from_evaluation`], the rates the co-simulation integrator
+//! integrates ([`Rate::of`]), so both interfaces integrate the same equations; every energy
+//! book of co-simulation is a state here, none is co-simulation only.
 //!
 //! # Hard stops
 //! A stop's torque is one of three smooth branches of the state (`robot::hard_stops`)

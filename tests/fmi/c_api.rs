@@ -667,7 +667,6 @@ fn non_finite_reals_reach_the_model_which_refuses() {
 fn messages_carry_the_instance_name_even_with_percent_signs() {
     let name = "robot %s %n %d 100%";
     let fmu = Fmu::new(name);
-    assert_eq!(fmu.debug_logging(true, &["logStatusWarning"]), fmi2OK);
     assert_eq!(fmu.debug_logging(true, &["log%sBogus%n"]), fmi2Status::fmi2Warning);
     let m = fmu.messages().pop().unwrap();
     assert!(m.text.contains("unknown log category \"log%sBogus%n\""), "{}", m.text);
@@ -720,8 +719,8 @@ fn errors_are_always_sent_debug_messages_only_when_enabled() {
 
 #[test]
 fn a_misspelt_log_category_is_a_warning_naming_it_that_changes_nothing() {
+    // Instantiated with loggingOn = false: the warning is sent all the same.
     let fmu = in_state(State::StepComplete);
-    assert_eq!(fmu.debug_logging(true, &["logStatusWarning"]), fmi2OK);
     assert_eq!(fmu.debug_logging(true, &["logCalls", "logEverything"]), fmi2Status::fmi2Warning);
     let last = fmu.messages().last().cloned().expect("a warning must be logged");
     assert_eq!((last.status, last.category.as_str()), (fmi2Status::fmi2Warning, "logStatusWarning"));

@@ -333,7 +333,7 @@ impl<M: Fuzzed> Run<M> {
         match status {
             fmi2OK => self.stats.ok += 1,
             // Only fmi2SetDebugLogging warns (a category it does not know; nothing changed).
-            fmi2Warning => self.stats.warning += 1,
+            fmi2Warning if name.starts_with("fmi2SetDebugLogging") => self.stats.warning += 1,
             fmi2Discard => self.stats.discard += 1,
             fmi2Error => self.stats.error += 1,
             other => self.fail(&format!("{name} returned {other:?}")),
@@ -348,8 +348,7 @@ impl<M: Fuzzed> Run<M> {
         if state == State::Fatal {
             self.fail(&format!("{name}: the instance became Fatal: {:?}", slot.log.last()));
         }
-        // A warning is logged only while logStatusWarning is on, which the calls switch.
-        if status != fmi2OK && status != fmi2Warning {
+        if status != fmi2OK {
             let last = slot.log.last();
             if last.as_ref().map(|m| m.status) != Some(status) {
                 self.fail(&format!("{name} returned {status:?} without logging why (last message {last:?})"));

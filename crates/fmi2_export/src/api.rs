@@ -243,10 +243,11 @@ pub unsafe fn set_debug_logging<M: FmuModel>(
             let names: Vec<&CStr> = cats.iter().map(|&p| CStr::from_ptr(p)).collect();
             match inst.logger.set_debug_logging(logging_on != 0, &names) {
                 Ok(()) => fmi2OK,
-                // A misspelt category should not end the simulation (fmi2Error would leave only
-                // fmi2Reset): nothing is changed, and the message lists the known names.
+                // A misspelt category should not end the simulation (fmi2Error would leave the
+                // instance in Error): nothing is changed, and the message, sent even with the
+                // status categories off (as FMI 2.0 has it for fmi2Warning), lists the known names.
                 Err(e) => {
-                    inst.log(
+                    inst.logger.send(
                         fmi2Status::fmi2Warning,
                         Category::StatusWarning,
                         format_args!("{}: {e}; no category was changed, call again with known names", call.name()),

@@ -129,9 +129,15 @@ impl Logger {
 
     /// Send `message` with `status` under `category`, formatting it only if that category is on.
     pub fn log(&self, status: fmi2Status, category: Category, message: impl Display) {
-        if !self.enabled(category) {
-            return;
+        if self.enabled(category) {
+            self.send(status, category, message);
         }
+    }
+
+    /// Send `message` under `category` whether or not that category is on: for the one
+    /// warning a master must not miss, the refused debug-logging request itself (FMI 2.0
+    /// says the logger was called for every fmi2Warning).
+    pub fn send(&self, status: fmi2Status, category: Category, message: impl Display) {
         let Some(callback) = self.callback else { return };
         let mut message = message.to_string();
         if message.contains('\0') {

@@ -20,16 +20,16 @@
 //! compilations are the same Rust code, so a memory check of one holds for the other.
 //!
 //! # Entry points and kernels
-//! [`multiversion!`] wraps an entry point (`forward_dynamics`, `inverse_dynamics`, the
+//! [`multiversion!`] wraps an entry point: `forward_dynamics`, `inverse_dynamics`, the
 //! integrator's `rate`, which the four RK4 stages call and which is not inlined so that its
-//! code stays in the instruction cache, and the integrator's `advance` and `rk4_step`,
-//! whose own work around the rates, the stage sums, the stops' branches and the held
-//! inputs, takes 5 % fewer instructions of a step so compiled: `PERFORMANCE.md`). What the entry point calls must be inlined
-//! into it to be part of the AVX2 compilation, so the algorithms it is built from are
-//! `#[inline(always)]` kernels, and entry points do not call each other inside their
+//! code stays in the instruction cache, and the integrator's `advance` and `rk4_step`, whose
+//! own work around the rates (the stage sums, the stops' branches, the held inputs) takes 5 %
+//! fewer instructions of a step so compiled (`PERFORMANCE.md`). What the entry point calls
+//! must be inlined into it to be part of the AVX2 compilation, so the algorithms it is built
+//! from are `#[inline(always)]` kernels, and entry points do not call each other inside their
 //! bodies (a nested entry point is compiled apart), but for `rate`, which `advance` and
-//! `rk4_step` call on purpose: one out-of-line copy. Calling a kernel directly, as the
-//! tests do, gives the baseline compilation.
+//! `rk4_step` call on purpose (its code stays out of line; its CPU check is one cached load
+//! per stage). Calling a kernel directly, as the tests do, gives the baseline compilation.
 
 /// Defines a function whose body is compiled twice, for the baseline and for AVX2, and
 /// runs the AVX2 compilation when the CPU has it (on x86-64; elsewhere the body alone).

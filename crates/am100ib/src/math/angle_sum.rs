@@ -5,8 +5,11 @@
 //! addition theorem, with `sin d` and `cos d - 1` by short Taylor series, in about a third
 //! of the instructions of a full [`super::sin_cos`] (range reduction and two polynomials of
 //! degree 13 and 14). Written as `s + (s (cos d - 1) + c sin d)`, the large term is added
-//! last, so each result is within about an ulp of the exact value for the angle `x + d` (a
-//! sum that is not rounded to a double: the stage's angle itself is).
+//! last, so each result is within about 1.1e-16 of the exact value for the angle `x + d` (a
+//! sum that is not rounded to a double: the stage's angle itself is), 2 ulp of libm where the
+//! value exceeds 0.25 (test below). That is an absolute bound: unlike [`super::sin_cos`], the
+//! relative accuracy of a result near a zero of sin or cos is not kept, and the rotations
+//! need none (their entries enter the dynamics in sums with terms of order one).
 
 // The series' coefficients are written as the fractions they are.
 #![allow(clippy::excessive_precision)]

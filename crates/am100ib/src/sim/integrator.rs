@@ -291,6 +291,40 @@ mod tests {
     use super::*;
     use crate::robot::{RobotParams, Vec6};
 
+    /// Each stage's rotations are those of the stage's own angles: turned from stage 1's
+    /// (within 2e-16, an ulp of 1) for the increments of a 1 ms step, and the full `sin_cos`
+    /// of the stage's angles, to the bit, when an increment is beyond the addition's range.
+    #[test]
+    fn every_stage_gets_the_rotations_of_its_own_angles() {
+        let system = RobotSystem::new(RobotParams::default());
+        let held = HeldInputs::new(&system, &MotorInputs::ZERO);
+        let state =
+            State::at_rest(Vec6::new(0.3, -0.4, 0.5, 1.0, -0.7, 0.9), Vec6::new(2.0, -1.5, 1.0, 3.0, -2.5, 4.0));
+        let contacts = contacts_of(&system, &state);
+        for (h, turned) in [(1e-3, true), (0.05, false)] {
+            let seen = std::cell::RefCell::new(Vec::new());
+            let recording = |s: &RobotSystem, c: &Contacts, at: &State, r: &JointRotations, held: &HeldInputs| {
+                seen.borrow_mut().push((at.q, *r));
+                Rate::of(s, c, at, r, held)
+            };
+            rk4(&system, &contacts, &state, &held, h, &recording).unwrap();
+            let seen = seen.into_inner();
+            assert_eq!(seen.len(), 4);
+            for (stage, (q, r)) in seen.iter().enumerate() {
+                let full = system.model.rotations(q);
+                for i in 0..6 {
+                    let (got, want) = (r.joint(i), full.joint(i));
+                    if turned || stage == 0 {
+                        assert!((got.sin - want.sin).abs() <= 2.3e-16 && (got.cos - want.cos).abs() <= 2.3e-16);
+                    } else {
+                        // J6 moves 4 rad/s * 0.05 s = 0.2 rad in the step: the full sin_cos.
+                        assert_eq!((got.sin.to_bits(), got.cos.to_bits()), (want.sin.to_bits(), want.cos.to_bits()));
+                    }
+                }
+            }
+        }
+    }
+
     /// `advance` runs the AVX2 compilation on a CPU that has it; `step` with `Rate::of`
     /// called from this (baseline) test function runs the baseline one. Two seconds with friction, a J2 hard-stop impact and every
     /// energy integral: equal to the bit at every step.

@@ -41,7 +41,7 @@ HERE = pathlib.Path(__file__).resolve().parent
 sys.path.insert(0, str(HERE.parent / "examples" / "python"))
 import closed_loop  # noqa: E402
 sys.path.insert(0, str(HERE.parent))
-from tools.identify.ssv import BASE_UNITS, base_unit_exponents, read_parameter_set  # noqa: E402
+from tools.identify.ssv import check_dimensions, read_parameter_set  # noqa: E402
 from closed_loop import (ANGLES, DWELL_AFTER, DWELL_BEFORE, INITIAL_ANGLES, ROBOT_OUTPUTS,  # noqa: E402
                          SPEEDS, STEP, TORQUES, FmuController, experiment_poses)
 
@@ -136,15 +136,7 @@ def check_variant(robot_fmu, controller_fmu, variant=DEFAULT_VARIANT):
         raise ValueError(f"{variant_path(variant)}: {', '.join(unknown)} is not a parameter of both the robot FMU and "
                          "the controller FMU; a variant sets the robot's parameters (the FMUs' documentation lists "
                          "them, e.g. payload.mass, gravity.z, drive[2].viscous)")
-    robot = read_model_description(str(robot_fmu))
-    variables = {v.name: v for v in robot.modelVariables}
-    for name, exponents in dimensions.items():
-        theirs, scale = base_unit_exponents(robot, variables[name])
-        if exponents != theirs or scale != (1.0, 0.0):
-            given = " ".join(f"{b}^{e}" for b, e in zip(BASE_UNITS, exponents) if e) or "dimensionless"
-            wanted = " ".join(f"{b}^{e}" for b, e in zip(BASE_UNITS, theirs) if e) or "dimensionless"
-            raise ValueError(f"{variant_path(variant)}: {name} is given in a unit of {given}, but the FMU's "
-                             f"{name} is in {variables[name].unit} ({wanted}); give it in a unit of that dimension")
+    check_dimensions(read_model_description(str(robot_fmu)), dimensions, variant_path(variant))
 
 
 def ssv(set_name, values):

@@ -7,7 +7,8 @@ PD + feedforward controller of closed_loop.py. Writes DIR/experimentNN.csv (ever
 variable, SI units), DIR/experimentNN.png (joint angles with the reference, tracking errors,
 motor speeds, drive and loading torques, currents and voltages over time, like the paper's
 Figures 7-12; main axes and wrist on separate scales) and DIR/experimentNN.html (the run
-replayed in 3D, examples/python/replay.py) and prints the summary (tracking error, final
+replayed in 3D, examples/python/replay.py, once build/replay has bundled the viewer; without
+it the script says so and writes the rest) and prints the summary (tracking error, final
 error, peak motor torque per axis, energies). build/demo runs experiment 1 with it.
 """
 import argparse
@@ -137,9 +138,10 @@ def experiment(robot_fmu, no, controller_fmu=None, out=pathlib.Path("results"), 
         print_summary(s)
         shown = files if replay_page and not missing_bundle else files[:2]
         print("  results in " + ", ".join(str(f) for f in shown))
-        if missing_bundle:
-            print(f"  no 3D replay page: {replay.BUNDLE} is not built (run build/replay, then "
-                  f"examples/python/replay.py ROBOT_FMU {files[0]})")
+    if missing_bundle:
+        # Said even when quiet: the caller asked for the page.
+        print(f"  no 3D replay page: {replay.BUNDLE} is not built (run build/replay, then "
+              f"examples/python/replay.py {robot_fmu} {files[0]})")
     return s
 
 

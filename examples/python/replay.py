@@ -92,6 +92,10 @@ def page(result, urdf, title):
     missing = [c for c in ["time"] + COLUMNS if c not in result.dtype.names]
     if missing:
         raise ValueError(f"the result has no column {missing[0]!r} (needs time, joint[i].angle, drive[i].torque)")
+    for c in ["time"] + COLUMNS:
+        bad = np.flatnonzero(~np.isfinite(result[c]))
+        if bad.size:
+            raise ValueError(f"column {c!r} has a value that is not a finite number in data row {bad[0] + 1}")
     data = {"title": title, "urdf": urdf, "time": result["time"].tolist(),
             # repr-exact floats: the page's TCP must match the run's to 1e-9 m
             "series": {c: result[c].tolist() for c in COLUMNS}}
@@ -109,13 +113,16 @@ def write(result, robot_fmu, path, title):
 def read_csv(path):
     """A result CSV of build/demo (header line, then rows) as a structured array; ValueError
     for a file without a header and rows of numbers."""
+    import warnings
     try:
-        result = np.genfromtxt(path, delimiter=",", names=True, deletechars="", dtype=np.float64)
-    except (ValueError, IndexError, UnicodeDecodeError) as e:
-        raise ValueError(f"not a result CSV (a header line, then rows of numbers): {e}") from None
-    if result.dtype.names is None or result.size < 2:
-        raise ValueError("not a result CSV with at least two rows under its header line")
-    return np.atleast_1d(result)
+        with warnings.catch_warnings():
+            warnings.simplefilter("ignore")  # numpy's "empty input file", said below instead
+            result = np.genfromtxt(path, delimiter=",", names=True, deletechars="", dtype=np.float64)
+    except (ValueError, IndexError, UnicodeDecodeError):
+        result = None
+    if result is None or result.dtype.names is None or result.size < 2:
+        raise ValueError("not a result CSV: a header line, then at least two rows of numbers")
+    return result
 
 
 def main(argv=None):

@@ -22,7 +22,7 @@ from . import report
 from .log import CUTOFF_HZ, FIT_RATE_HZ, LogError, prepare, read_log
 from .regressor import AXES, BaseParameters, Robot, regressor, standard_parameters
 from .solve import consistency, full_set, identify
-from .ssv import read_ssv
+from .ssv import check_dimensions, read_parameter_set
 
 REPO = pathlib.Path(__file__).resolve().parents[2]
 DEFAULT_FMU = REPO / "target" / "fmu" / "FanucAM100iB.fmu"
@@ -56,7 +56,7 @@ def run(log_path, fmu=DEFAULT_FMU, out=DEFAULT_OUT, validation=None, prior=None,
                        "(or give --fmu PATH)")
     values = fmu_start_values(fmu)
     if prior is not None:
-        values |= _parameter_set(prior, values, "--prior")
+        values |= _parameter_set(prior, values, "--prior", fmu)
     robot = Robot.from_parameters(values)
     base = BaseParameters.of_robot(robot, joint_limits(values))
     kt = [values[f"motor[{i}].torqueConstant"] for i in AXES]
@@ -71,7 +71,7 @@ def run(log_path, fmu=DEFAULT_FMU, out=DEFAULT_OUT, validation=None, prior=None,
     r.prior_base = base.of(p_prior)
     r.truth_base = None
     if truth is not None:
-        r.truth_base = base.of(standard_parameters(values | _parameter_set(truth, values, "--truth")))
+        r.truth_base = base.of(standard_parameters(values | _parameter_set(truth, values, "--truth", fmu)))
     out = pathlib.Path(out)
     out.mkdir(parents=True, exist_ok=True)
     r.ssv = out / "identified.ssv"
@@ -125,9 +125,11 @@ def _within_limits(samples, values):
     return kept, int(np.sum(~inside))
 
 
-def _parameter_set(path, values, option):
+def _parameter_set(path, values, option, fmu):
+    from fmpy import read_model_description
     try:
-        given = read_ssv(path)
+        _, given, dimensions = read_parameter_set(path)
+        check_dimensions(read_model_description(str(fmu)), dimensions, path)
     except ValueError as e:
         raise LogError(f"{option}: {e}") from None
     unknown = sorted(set(given) - set(values))

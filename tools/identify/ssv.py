@@ -70,8 +70,9 @@ def read_parameter_set(path, integers=False):
             values[name] = _number(int, integer, path, name)
             continue
         if real is None:
-            kinds = "Real nor Integer" if integers else "Real (only Real parameters are read)"
-            raise ValueError(f"{path}: parameter {name} is not a {kinds}")
+            kinds = "neither Real nor Integer" if integers else "not a Real (only Real parameters are read)"
+            raise ValueError(f"{path}: parameter {name} is {kinds}; FMPy cannot set Booleans from a parameter "
+                             "set (docs/masters.md)")
         value = _number(float, real, path, name)
         unit = real.get("unit")
         if unit is not None:
@@ -92,7 +93,8 @@ def _number(kind, element, path, name):
     try:
         return kind(text)
     except (TypeError, ValueError):
-        raise ValueError(f"{path}: parameter {name} has value {text!r}, not a number") from None
+        what = "an integer" if kind is int else "a number"
+        raise ValueError(f"{path}: parameter {name} has value {text!r}, not {what}") from None
 
 
 def read_ssv(path):
@@ -116,3 +118,19 @@ def base_unit_exponents(model_description, variable):
                 return (0,) * len(BASE_UNITS), (1.0, 0.0)
             return tuple(int(getattr(b, n) or 0) for n in BASE_UNITS), (float(b.factor), float(b.offset))
     raise ValueError(f"the FMU declares unit {unit!r} of {variable.name} but does not define it")
+
+
+def check_dimensions(model_description, dimensions, path):
+    """Raises ValueError, naming the parameter and both units, for a value of the set in `path`
+    given in a unit (`dimensions`, the third result of read_parameter_set) of another dimension
+    than the FMU variable's, or for an FMU unit that is not SI (the value was converted to SI)."""
+    variables = {v.name: v for v in model_description.modelVariables}
+    for name, exponents in dimensions.items():
+        if name not in variables:
+            continue  # the caller reports unknown names
+        theirs, scale = base_unit_exponents(model_description, variables[name])
+        if exponents != theirs or scale != (1.0, 0.0):
+            given = " ".join(f"{b}^{e}" for b, e in zip(BASE_UNITS, exponents) if e) or "dimensionless"
+            wanted = " ".join(f"{b}^{e}" for b, e in zip(BASE_UNITS, theirs) if e) or "dimensionless"
+            raise ValueError(f"{path}: {name} is given in a unit of {given}, but the FMU's {name} is in "
+                             f"{variables[name].unit} ({wanted}); give it in a unit of that dimension")

@@ -31,15 +31,14 @@ type Fmu = fmi_host::Fmu<R>;
 // The 34 exported `fmi2*` symbols of the robot, as the FMU's cdylib (fmus/robot/) defines them.
 fmi2_export::export_fmi2!(fanuc_am100ib::robot_fmu::RobotFmu);
 
-/// Steps timed between two restores of the start state (20 ms of motion: far from any
-/// hard stop, so that every step is one plain RK4 step).
-const STEPS_PER_RESTORE: u64 = 20;
+#[path = "../tests/support/profile_start.rs"]
+mod profile_start;
+use profile_start::{ANGLES, INPUTS, SPEEDS, STEPS_PER_RESTORE};
 
 fn bench(c: &mut Criterion) {
     let system = RobotSystem::new(RobotParams::default());
     let model = &system.model;
-    let q = Vec6::new(0.3, -0.4, 0.5, 1.0, -0.7, 0.9);
-    let qd = Vec6::new(0.5, -0.2, 0.3, 1.0, 0.4, -0.8);
+    let (q, qd) = (ANGLES, SPEEDS);
     let qdd = Vec6::new(1.0, 2.0, -1.0, 3.0, 0.5, -2.0);
     let tau = Vec6::new(100.0, -200.0, 50.0, 5.0, 3.0, 1.0);
     c.bench_function("forward_dynamics", |b| {
@@ -63,7 +62,7 @@ fn bench(c: &mut Criterion) {
     let m = joint_inertia(model, &model.rotations(&q));
     c.bench_function("ldlt_solve", |b| b.iter(|| ldlt_solve(black_box(&m), black_box(&tau))));
     let state = State::at_rest(q, qd);
-    let inputs = MotorInputs { drive_torque: Vec6::repeat(0.5), friction_torque: Vec6::zeros() };
+    let inputs = INPUTS;
     c.bench_function("drive_state", |b| b.iter(|| drive_state(&system.params, black_box(&qd), black_box(&inputs))));
     c.bench_function("system_evaluate", |b| b.iter(|| system.evaluate(black_box(&q), black_box(&qd), &inputs)));
     c.bench_function("rk4_step", |b| b.iter(|| rk4_step(&system, black_box(&state), &inputs, 1e-3)));
@@ -111,7 +110,7 @@ fn timed_rounds(fmu: &Fmu, saved: fmi2FMUstate, iters: u64, mut round: impl FnMu
     let mut total = Duration::ZERO;
     let mut left = iters;
     while left > 0 {
-        let n = left.min(STEPS_PER_RESTORE);
+        let n = left.min(STEPS_PER_RESTORE as u64);
         assert_eq!(fmu.set_state(saved), fmi2OK);
         let mut t = fmu.time();
         let t0 = Instant::now();

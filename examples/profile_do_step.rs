@@ -11,24 +11,24 @@ use fmi2_export::types::fmi2Status::fmi2OK;
 
 #[path = "../tests/support/fmi_host.rs"]
 mod fmi_host;
+#[path = "../tests/support/profile_start.rs"]
+mod profile_start;
 use fmi_host::{vr_of, Fmu};
+use profile_start::{ANGLES, INPUTS, SPEEDS, STEPS_PER_RESTORE};
 
 fn main() {
-    // The start and inputs of examples/profile_dynamics.
-    let (q, v) = (Vec6::new(0.3, -0.4, 0.5, 1.0, -0.7, 0.9), Vec6::new(0.5, -0.2, 0.3, 1.0, 0.4, -0.8));
     let fmu = Fmu::<RobotFmu>::new("profile");
     let axes =
         |name: &str| (1..=6).map(|i| vr_of::<RobotFmu>(&name.replace("{i}", &i.to_string()))).collect::<Vec<_>>();
     let values = |v: Vec6| v.iter().copied().collect::<Vec<f64>>();
-    assert_eq!(fmu.set_real(&axes("joint[{i}].initialAngle"), &values(physical_to_controller(&q))), fmi2OK);
-    assert_eq!(fmu.set_real(&axes("joint[{i}].initialSpeed"), &values(physical_to_controller(&v))), fmi2OK);
+    assert_eq!(fmu.set_real(&axes("joint[{i}].initialAngle"), &values(physical_to_controller(&ANGLES))), fmi2OK);
+    assert_eq!(fmu.set_real(&axes("joint[{i}].initialSpeed"), &values(physical_to_controller(&SPEEDS))), fmi2OK);
     fmu.init();
-    assert_eq!(fmu.set_real(&axes("drive[{i}].torque"), &values(Vec6::repeat(0.5))), fmi2OK);
+    assert_eq!(fmu.set_real(&axes("drive[{i}].torque"), &values(INPUTS.drive_torque)), fmi2OK);
     let saved = fmu.snapshot();
-    // Back to the start every 20 steps, as in the benchmarks (no hard stop near).
     let steps: usize = std::env::var("STEPS").ok().and_then(|s| s.parse().ok()).unwrap_or(10_000);
     for k in 0..steps {
-        if k % 20 == 0 {
+        if k % STEPS_PER_RESTORE == 0 {
             assert_eq!(fmu.set_state(saved), fmi2OK);
         }
         assert_eq!(fmu.advance(1e-3), fmi2OK);

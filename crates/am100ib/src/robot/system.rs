@@ -78,11 +78,10 @@ impl RobotSystem {
         // comes between the mass matrix and the inverse dynamics: every number is computed as
         // there, but in this order a 1 ms fmi2DoStep took 4 % less time than with the drive
         // train first (PERFORMANCE.md). Written through a closure, the gain was gone.
-        let rot = *rot;
-        let inertia = joint_inertia(&self.model, &rot);
+        let inertia = joint_inertia(&self.model, rot);
         let drive = drive_state(&self.params, v, inputs);
         let stop_torque = stop_torques_on(&self.params, contacts, q, v);
-        let bias = rnea(&self.model, &rot, v, &Vec6::zeros(), &self.model.gravity);
+        let bias = rnea(&self.model, rot, v, &Vec6::zeros(), &self.model.gravity);
         let a = ldlt_solve(&inertia, &(drive.joint_torque + stop_torque - bias))?;
         let member_torque = drive.joint_torque - self.model.armature.component_mul(&a);
         Some(Evaluation { a, drive, stop_torque, member_torque })

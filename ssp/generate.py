@@ -41,7 +41,7 @@ HERE = pathlib.Path(__file__).resolve().parent
 sys.path.insert(0, str(HERE.parent / "examples" / "python"))
 import closed_loop  # noqa: E402
 sys.path.insert(0, str(HERE.parent))
-from tools.identify.ssv import check_dimensions, read_parameter_set  # noqa: E402
+from tools.identify.ssv import check_dimensions, read_parameter_set, ssv_text  # noqa: E402
 from closed_loop import (ANGLES, DWELL_AFTER, DWELL_BEFORE, INITIAL_ANGLES, ROBOT_OUTPUTS,  # noqa: E402
                          SPEEDS, STEP, TORQUES, FmuController, experiment_poses)
 
@@ -50,7 +50,6 @@ NAME = "RobotWithController"
 SSV = f"resources/{NAME}.ssv"
 VARIANTS = HERE / "variants"
 DEFAULT_VARIANT = "floor"
-SSV_NS = "http://ssp-standard.org/SSP1/SystemStructureParameterValues"
 # The Open Simulation Platform's SSD annotations (libcosim): the communication step. libcosim
 # reads the XML with fixed prefixes ("ssd:", "ssc:", "ssv:", "osp:"), so they are kept as
 # written here, and "osp" is declared on the root (an attribute on osp:Algorithm would be
@@ -94,23 +93,22 @@ def variant_names():
     return sorted(p.stem for p in VARIANTS.glob("*.ssv"))
 
 
-def read_variant(variant=DEFAULT_VARIANT, with_dimensions=False):
-    """(name, {parameter: value}) of a variant's .ssv (Reals and Integers, in file order; a Real
-    given with a unit converted to SI, tools/identify/ssv.py); with `with_dimensions`, also the
-    base-unit exponents of those given with a unit. Raises ValueError saying what to do when
-    there is no such file or it is not a ParameterSet."""
+def read_variant(variant=DEFAULT_VARIANT):
+    """(name, {parameter: value}, {parameter: base-unit exponents}) of a variant's .ssv (Reals and
+    Integers, in file order; a Real given with a unit converted to SI and its unit's exponents in
+    the third dict, tools/identify/ssv.py). Raises ValueError saying what to do when there is no
+    such file or it is not a ParameterSet."""
     path = variant_path(variant)
     if not path.is_file():
         raise ValueError(f"variant {variant}: no {path}; the shipped variants are {', '.join(variant_names())} "
                          "(ssp/variants/), or give the path of a .ssv file")
-    name, values, dimensions = read_parameter_set(path, integers=True)
-    return (name, values, dimensions) if with_dimensions else (name, values)
+    return read_parameter_set(path, integers=True)
 
 
 def parameters(no, variant=DEFAULT_VARIANT, override=1.0, dwell_before=DWELL_BEFORE, dwell_after=DWELL_AFTER):
     """(set name, {name: value}) of the system's parameter set: the variant's robot parameters
     (for both FMUs), the robot's start pose, the controller's settings."""
-    name, values = read_variant(variant)
+    name, values, _ = read_variant(variant)
     start, _ = experiment_poses(no)
     own = {**dict(zip(INITIAL_ANGLES, map(float, start))),
            **controller_parameters(no, override, dwell_before, dwell_after)}
@@ -126,7 +124,7 @@ def check_variant(robot_fmu, controller_fmu, variant=DEFAULT_VARIANT):
     word, or with a warning among twenty (docs/masters.md); and for a value given in a unit of
     another dimension than the parameter's (deg for a length, say)."""
     from fmpy import read_model_description
-    _, values, dimensions = read_variant(variant, with_dimensions=True)
+    _, values, dimensions = read_variant(variant)
     shared = None
     for path in (robot_fmu, controller_fmu):
         names = {v.name for v in read_model_description(str(path)).modelVariables if v.causality == "parameter"}
@@ -137,17 +135,6 @@ def check_variant(robot_fmu, controller_fmu, variant=DEFAULT_VARIANT):
                          "the controller FMU; a variant sets the robot's parameters (the FMUs' documentation lists "
                          "them, e.g. payload.mass, gravity.z, drive[2].viscous)")
     check_dimensions(read_model_description(str(robot_fmu)), dimensions, variant_path(variant))
-
-
-def ssv(set_name, values):
-    """The text of the system's .ssv."""
-    lines = ['<?xml version="1.0" encoding="UTF-8"?>',
-             f'<ssv:ParameterSet xmlns:ssv="{SSV_NS}" version="1.0" name={quoteattr(set_name)}>',
-             "  <ssv:Parameters>"]
-    for n, v in values.items():
-        kind, text = ("Integer", str(v)) if isinstance(v, int) else ("Real", repr(float(v)))
-        lines.append(f'    <ssv:Parameter name={quoteattr(n)}><ssv:{kind} value="{text}"/></ssv:Parameter>')
-    return "\n".join(lines + ["  </ssv:Parameters>", "</ssv:ParameterSet>", ""])
 
 
 def ssd(no, stop_time, step=STEP, variant=DEFAULT_VARIANT):
@@ -203,7 +190,7 @@ def generate(robot_fmu, controller_fmu, out, no=1, step=STEP, override=1.0,
     tmp = out.with_suffix(".ssp.tmp")
     with zipfile.ZipFile(tmp, "w", zipfile.ZIP_DEFLATED) as z:
         z.writestr("SystemStructure.ssd", ssd(no, stop, step, variant))
-        z.writestr(SSV, ssv(set_name, values))
+        z.writestr(SSV, ssv_text(values, set_name))
         z.write(robot_fmu, "resources/FanucAM100iB.fmu")
         z.write(controller_fmu, "resources/FanucAM100iBController.fmu")
     shutil.move(tmp, out)

@@ -20,16 +20,24 @@ SSC_NS = "http://ssp-standard.org/SSP1/SystemStructureCommon"
 BASE_UNITS = ("kg", "m", "s", "A", "K", "mol", "cd", "rad")
 
 
-def write_ssv(path, values, name, description=""):
+def ssv_text(values, name, description=""):
+    """The text of the parameter set `name` of `values` ({parameter: value}; a Python int is an
+    ssv:Integer, any other number an ssv:Real written exactly), `description` as a comment."""
     lines = ['<?xml version="1.0" encoding="UTF-8"?>']
     if description:
         lines.append(f"<!-- {escape(description).replace('--', '- -')} -->")
     lines += [f'<ssv:ParameterSet xmlns:ssv="{SSV_NS}" version="1.0" name={quoteattr(name)}>', "  <ssv:Parameters>"]
     for n, v in values.items():
-        lines.append(f'    <ssv:Parameter name={quoteattr(n)}><ssv:Real value="{float(v)!r}"/></ssv:Parameter>')
+        kind, text = ("Integer", str(v)) if isinstance(v, int) else ("Real", repr(float(v)))
+        lines.append(f'    <ssv:Parameter name={quoteattr(n)}><ssv:{kind} value="{text}"/></ssv:Parameter>')
     lines += ["  </ssv:Parameters>", "</ssv:ParameterSet>", ""]
+    return "\n".join(lines)
+
+
+def write_ssv(path, values, name, description=""):
+    """Writes the Real parameter set `name` of `values` to `path` (every value as a Real)."""
     with open(path, "w", encoding="utf-8") as f:
-        f.write("\n".join(lines))
+        f.write(ssv_text({n: float(v) for n, v in values.items()}, name, description))
 
 
 def _units(root, path):

@@ -115,7 +115,13 @@ def title(no, kind):
 
 
 def write_replay(result, robot_fmu, path, no, kind):
+    """Writes the run's 3D replay page to `path` and returns it; without the viewer's bundle
+    (build/replay) says so and returns None: the run's other results are still worth having."""
     import replay
+    if not replay.BUNDLE.is_file():
+        print(f"  no 3D replay page: {replay.BUNDLE} is not built (run build/replay, then "
+              f"examples/python/replay.py {robot_fmu} {pathlib.Path(path).with_suffix('.csv')})")
+        return None
     return replay.write(result, robot_fmu, path, title(no, kind))
 
 
@@ -128,20 +134,11 @@ def experiment(robot_fmu, no, controller_fmu=None, out=pathlib.Path("results"), 
     files = [out / f"experiment{no:02d}.{ext}" for ext in ("csv", "png", "html")]
     write_csv(result, files[0])
     plot(result, files[1], title(no, kind))
-    import replay
-    # Without the viewer's bundle the run's other results are still worth having: say so, go on.
-    missing_bundle = replay_page and not replay.BUNDLE.is_file()
-    if replay_page and not missing_bundle:
-        write_replay(result, robot_fmu, files[2], no, kind)
+    page = write_replay(result, robot_fmu, files[2], no, kind) if replay_page else None
     s = summary(result, stop, no, kind)
     if not quiet:
         print_summary(s)
-        shown = files if replay_page and not missing_bundle else files[:2]
-        print("  results in " + ", ".join(str(f) for f in shown))
-    if missing_bundle:
-        # Said even when quiet: the caller asked for the page.
-        print(f"  no 3D replay page: {replay.BUNDLE} is not built (run build/replay, then "
-              f"examples/python/replay.py {robot_fmu} {files[0]})")
+        print("  results in " + ", ".join(str(f) for f in files[:2] + ([page] if page else [])))
     return s
 
 

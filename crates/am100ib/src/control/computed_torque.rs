@@ -152,8 +152,8 @@ impl ComputedTorque {
 #[cfg(test)]
 mod tests {
     use super::*;
-    use crate::robot::drive::MotorInputs;
     use crate::robot::joints::physical_to_controller;
+    use crate::robot::motor_inputs::MotorInputs;
     use crate::robot::system::RobotSystem;
 
     #[test]

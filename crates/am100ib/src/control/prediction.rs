@@ -16,8 +16,8 @@
 //! prediction is the robot's motion to round-off.
 
 use super::ControlError;
-use crate::robot::drive::MotorInputs;
 use crate::robot::joints::{controller_to_physical, physical_to_controller};
+use crate::robot::motor_inputs::MotorInputs;
 use crate::robot::params::RobotParams;
 use crate::robot::system::RobotSystem;
 use crate::robot::Vec6;

@@ -26,7 +26,7 @@
 //! The limits are far from the normal motion and clip only what no drive could deliver
 //! (a start transient of hundreds of N.m, a diverging loop).
 
-use super::drive::MotorInputs;
+use super::motor_inputs::MotorInputs;
 use super::{Vec6, N_JOINTS};
 
 /// Default peak motor torque of each drive (N.m, motor side); reasoning in the module doc.

@@ -9,26 +9,9 @@
 //! The rotor inertia is handled as the reflected armature `N^2 Jm` in the forward
 //! dynamics. The J3 motor drives the physical J3 axis (`theta3 = J2 + J3`).
 
+use super::motor_inputs::MotorInputs;
 use super::params::{DriveParams, RobotParams};
 use super::{Vec6, N_JOINTS};
-
-/// Torques applied on the six motor shafts (N.m).
-#[derive(Debug, Clone, Copy, PartialEq)]
-pub struct MotorInputs {
-    /// Driving torque of each servo.
-    pub drive_torque: Vec6,
-    /// The paper's friction input, added algebraically to the driving torque (so a
-    /// friction that opposes the motion is given with the sign opposite to the speed).
-    pub friction_torque: Vec6,
-}
-
-impl MotorInputs {
-    /// No torque on any motor.
-    pub const ZERO: MotorInputs = MotorInputs {
-        drive_torque: Vec6::new(0.0, 0.0, 0.0, 0.0, 0.0, 0.0),
-        friction_torque: Vec6::new(0.0, 0.0, 0.0, 0.0, 0.0, 0.0),
-    };
-}
 
 /// The internal friction torque on a motor shaft (N.m), opposing `motor_speed` (rad/s):
 /// viscous plus Coulomb, the Coulomb part smoothed as `coulomb * tanh(speed / coulomb_speed)`

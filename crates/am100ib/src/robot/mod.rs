@@ -32,6 +32,7 @@ pub(crate) mod joints;
 pub(crate) mod kinematics;
 pub(crate) mod ldlt;
 pub(crate) mod motor;
+pub(crate) mod motor_inputs;
 pub(crate) mod params;
 pub mod regressor;
 pub(crate) mod rnea;
@@ -42,7 +43,7 @@ pub mod urdf;
 
 pub use actuator::{PeakTorqueError, Saturated, SaturationEpisodes, TorqueLimits, DEFAULT_PEAK_TORQUE};
 pub use configuration::{turn_number, Branch, Configuration};
-pub use drive::{drive_state, internal_friction, DriveState, MotorInputs};
+pub use drive::{drive_state, internal_friction, DriveState};
 pub use dynamics::{Body, DynamicModel, JointRotations};
 pub use energy::{kinetic_energy, potential_energy, potential_energy_of};
 pub use forward_dynamics::{forward_dynamics, forward_dynamics_crba, inverse_dynamics};
@@ -63,6 +64,7 @@ pub use kinematics::{
     tcp_velocity, tcp_velocity_of, wpr_from_rotation, DhRow, Pose, DH_TABLE, FLANGE_ROTATION,
 };
 pub use motor::{electrics, CurrentLoad, Electrics};
+pub use motor_inputs::MotorInputs;
 pub use params::{
     parameter_table, DriveParams, Inertia, Inertial, JointLimits, MotorParams, ParamError, ParamId, ParamSpec,
     Quantity, RobotParams, ToolFrame, INERTIA_COMPONENTS, LINK_ENVELOPES, STANDARD_GRAVITY,

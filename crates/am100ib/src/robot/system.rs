@@ -8,10 +8,11 @@
 //! already has.
 
 use super::crba::joint_inertia;
-use super::drive::{drive_state, DriveState, MotorInputs};
+use super::drive::{drive_state, DriveState};
 use super::dynamics::{DynamicModel, JointRotations};
 use super::hard_stops::{contacts, stop_torques_on, Contacts};
 use super::ldlt::ldlt_solve;
+use super::motor_inputs::MotorInputs;
 use super::params::RobotParams;
 use super::rnea::rnea;
 use super::Vec6;

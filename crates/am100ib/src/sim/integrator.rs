@@ -28,9 +28,9 @@
 //! RK4 step, to the bit.
 
 use super::state::{HeldInputs, Rate, State};
-use crate::robot::drive::MotorInputs;
 use crate::robot::dynamics::JointRotations;
 use crate::robot::hard_stops::{contact_margin, contacts, Contacts};
+use crate::robot::motor_inputs::MotorInputs;
 use crate::robot::system::RobotSystem;
 use crate::sim::stability::{contact_rate, CONTACT_RESOLUTION};
 

@@ -164,7 +164,7 @@ mod tests {
         // Without the stops, the stiffest mode with the defaults is J6's friction slope (the
         // smallest inertia). J6 turning slowly, slowed by friction alone, integrated at 0.8x
         // and 1.6x the bound: the first comes to rest, the second swings up.
-        use crate::robot::drive::MotorInputs;
+        use crate::robot::motor_inputs::MotorInputs;
         use crate::sim::{advance, State};
         let sys = RobotSystem::new(RobotParams { hard_stops: false, ..Default::default() });
         let mode = stiffest_mode(&sys, &Vec6::zeros());
@@ -184,7 +184,7 @@ mod tests {
         // rest. At 1.6x the bound a plain RK4 step is unstable on the stop; the integrator
         // cuts the steps in contact to CONTACT_RESOLUTION of the stop's time scale, about
         // 1.6 * 125 = 200 pieces, and the joint settles.
-        use crate::robot::drive::MotorInputs;
+        use crate::robot::motor_inputs::MotorInputs;
         use crate::sim::{advance, State};
         let p = RobotParams::default();
         let sys = RobotSystem::new(p.clone());

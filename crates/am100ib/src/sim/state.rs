@@ -1,9 +1,9 @@
 //! What the integrator carries from step to step.
 
-use crate::robot::drive::MotorInputs;
 use crate::robot::dynamics::JointRotations;
 use crate::robot::hard_stops::Contacts;
 use crate::robot::motor::CurrentLoad;
+use crate::robot::motor_inputs::MotorInputs;
 use crate::robot::system::{Evaluation, RobotSystem};
 use crate::robot::{Vec6, N_JOINTS};
 

@@ -5,44 +5,12 @@
 //! link's inertia is shifted to its frame origin, and the rotor inertias are reflected
 //! through the gears (`N^2 Jm`, the "armature" of Pinocchio and MuJoCo).
 
+use super::body::Body;
 use super::joints::{AxisRotation, JOINT_AXES};
 use super::kinematics::FLANGE_ROTATION;
-use super::params::{Inertial, RobotParams};
+use super::params::RobotParams;
 use super::structure::StructureKind;
 use super::{Mat3, Vec3, Vec6, N_JOINTS};
-
-/// Mass properties of one link about its frame origin, in its frame.
-#[derive(Debug, Clone, Copy, PartialEq)]
-pub struct Body {
-    /// Mass (kg).
-    pub mass: f64,
-    /// First moment of mass `m c` (kg.m).
-    pub first_moment: Vec3,
-    /// Rotational inertia about the frame origin (kg.m2).
-    pub inertia: Mat3,
-}
-
-impl Body {
-    /// A body from its mass, centre of mass and inertia about the centre of mass,
-    /// expressed in a frame rotated by `rotation` relative to the link frame.
-    pub fn from_inertial(inertial: &Inertial, rotation: &Mat3) -> Body {
-        let c = rotation * inertial.com;
-        let i_com = rotation * inertial.inertia.matrix() * rotation.transpose();
-        let m = inertial.mass;
-        // Parallel axis theorem: I_o = I_c + m (|c|^2 1 - c c^T).
-        let inertia = i_com + (Mat3::identity() * c.norm_squared() - c * c.transpose()) * m;
-        Body { mass: m, first_moment: c * m, inertia }
-    }
-
-    /// The two bodies as one rigid body (both in the same frame).
-    pub fn merged(&self, other: &Body) -> Body {
-        Body {
-            mass: self.mass + other.mass,
-            first_moment: self.first_moment + other.first_moment,
-            inertia: self.inertia + other.inertia,
-        }
-    }
-}
 
 /// Everything the rigid-body algorithms need, in link frames. The joint axes are the
 /// constant [`JOINT_AXES`]: being known at compile time, they let the compiler resolve

@@ -19,6 +19,7 @@
 // their own, public as modules.
 pub(crate) mod aba;
 pub(crate) mod actuator;
+pub(crate) mod body;
 pub(crate) mod configuration;
 pub(crate) mod crba;
 pub(crate) mod drive;
@@ -42,9 +43,10 @@ mod unroll;
 pub mod urdf;
 
 pub use actuator::{PeakTorqueError, Saturated, SaturationEpisodes, TorqueLimits, DEFAULT_PEAK_TORQUE};
+pub use body::Body;
 pub use configuration::{turn_number, Branch, Configuration};
 pub use drive::{drive_state, internal_friction, DriveState};
-pub use dynamics::{Body, DynamicModel, JointRotations};
+pub use dynamics::{DynamicModel, JointRotations};
 pub use energy::{kinetic_energy, potential_energy, potential_energy_of};
 pub use forward_dynamics::{forward_dynamics, forward_dynamics_crba, inverse_dynamics};
 pub use inverse_kinematics::{

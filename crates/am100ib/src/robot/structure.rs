@@ -17,7 +17,7 @@
 //! for finite states (the skipped products are exact zeros, so at most the sign of an
 //! exact zero differs; tests compare them).
 
-use super::dynamics::Body;
+use super::body::Body;
 use super::{Mat3, Vec3, N_JOINTS};
 
 /// For each joint, whether each component may be nonzero.

@@ -20,7 +20,7 @@
 //! SI units throughout (rad, m, s, N.m). The dynamics use Pinocchio's names: `q`, `v`,
 //! `a` for the physical joint angles, speeds and accelerations, `tau` for joint torques.
 //! The **controller angles** J1..J6 of the teach pendant differ from the physical ones in
-//! J3 (`q3 = J2 + J3`): functions that take or return them say so in their name
+//! J3 (the J3 note, `robot/joints.rs`): functions that take or return them say so in their name
 //! ([`robot::controller_to_physical`], [`robot::tcp_pose_from_controller`]); the
 //! controller in [`control`] works on controller angles throughout (named `angle`,
 //! `speed`), as the FMUs' variables do. See [`robot`].

@@ -1,8 +1,8 @@
 //! Computed-torque control: the motor torques (`drive[i].torque` of the robot FMU) that
 //! make the robot follow a reference, from the inverse dynamics of the same model.
 //!
-//! On the physical axes (`theta3 = J2 + J3`; references and measurements arrive in
-//! controller angles and are converted with [`controller_to_physical`]):
+//! On the physical axes (the J3 note, `robot/joints.rs`; references and measurements arrive
+//! in controller angles and are converted with [`controller_to_physical`]):
 //!
 //! ```text
 //! e        = theta_ref - theta,   e_dot = theta_dot_ref - theta_dot

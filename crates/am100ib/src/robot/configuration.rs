@@ -12,7 +12,7 @@
 //!   sign of J5. J5 = 0 is the wrist singularity (reported as N).
 //! - **U/D** (elbow): Up when the forearm line (J3 axis to wrist centre) turns forward
 //!   from the upper arm (J2 axis to J3 axis), i.e. `cos(theta3 + beta) > 0` with the
-//!   physical `theta3 = J2 + J3` and `beta = atan2(a3, d4)` (a3 = 0.100 m the J3 axis to
+//!   physical `theta3` (the J3 note, `robot/joints.rs`) and `beta = atan2(a3, d4)` (a3 = 0.100 m the J3 axis to
 //!   J4 line, d4 = 0.615 m along it): the elbow above the line from the shoulder to the
 //!   wrist in the usual front working poses. The boundary is the elbow singularity
 //!   (stretched arm), reported as U.

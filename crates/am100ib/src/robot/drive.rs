@@ -7,7 +7,8 @@
 //! `tau_joint = N * (tau_drive + tau_friction_input - friction(N * v))`
 //!
 //! The rotor inertia is handled as the reflected armature `N^2 Jm` in the forward
-//! dynamics. The J3 motor drives the physical J3 axis (`theta3 = J2 + J3`).
+//! dynamics. `v` is physical: the J3 motor turns the physical J3 axis (the J3 note,
+//! `robot/joints.rs`).
 
 use super::motor_inputs::MotorInputs;
 use super::params::{DriveParams, RobotParams};

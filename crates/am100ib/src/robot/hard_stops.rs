@@ -1,8 +1,8 @@
 //! Hard stops at the joint limits: a stiff spring-damper past each limit.
 //!
-//! Limits are in controller angles (J3 relative to the horizontal), so the J3 stop
-//! acts on `J3 = theta3 - theta2` and its torque reaches both physical axes (see
-//! [`controller_forces_to_physical`]). The damper acts only while a joint is past its
+//! Limits are in controller angles (the J3 note, `robot/joints.rs`), so the J3 stop acts
+//! on `J3 = theta3 - theta2` and its torque reaches both physical axes
+//! ([`controller_forces_to_physical`]). The damper acts only while a joint is past its
 //! limit, and the stop only ever pushes back: it never pulls a joint that is leaving
 //! the stop (the torque is clamped at zero), so it stores no energy once released.
 //! The damping ramps in over the first [`DAMPING_RAMP`] of penetration, so that a joint

@@ -1,5 +1,22 @@
 //! Joint axes and the controller/physical angle conventions.
 //!
+//! # Controller and physical angles (the J3 note)
+//! The teach pendant, the paper's tables, the controller and the FMUs' `joint[i].*`
+//! variables give **controller angles** `J1..J6`, in which J3 is the forearm's angle to the
+//! horizontal (Fanuc's J2/J3 interaction, `docs/robot.md`): moving J2 alone keeps the
+//! forearm's attitude. The **physical angles** `q` are the rotations of the six joint axes,
+//! each relative to its parent link. The two are the same but for J3, whose physical angle
+//! is the forearm's relative to link 2 (the upper arm):
+//!
+//! `theta3 = q3 = J2 + J3`, and back `J3 = theta3 - theta2`.
+//!
+//! The dynamics, the motors and the gears live on physical angles (the J3 motor turns the
+//! physical J3 axis); limits, references and the FMUs' joint variables are controller
+//! angles. The map is linear, so speeds and accelerations convert the same way
+//! ([`controller_to_physical`], [`physical_to_controller`]); generalized forces go back by
+//! its transpose ([`controller_forces_to_physical`]). The rest of the crate refers here.
+//!
+//! # Joint axes
 //! The chain of `docs/robot.md`: every link frame is parallel to WORLD in the zero pose
 //! (upper arm vertical, forearm horizontal, wrist straight, flange along +X), and each
 //! joint rotates about one signed coordinate axis of its own frame:
@@ -8,7 +25,7 @@
 //! |---|---|
 //! | J1 | +z |
 //! | J2 | +y |
-//! | J3 | -y (physical angle `theta3 = J2 + J3`) |
+//! | J3 | -y (turning the physical angle `theta3`, above) |
 //! | J4 | -x |
 //! | J5 | -y |
 //! | J6 | -x |
@@ -115,8 +132,8 @@ impl AxisRotation {
     }
 }
 
-/// Controller angles (J3 relative to the horizontal) to physical joint angles
-/// (`theta3 = J2 + J3`). Works the same for speeds and accelerations (the map is linear).
+/// Controller angles to physical joint angles: `theta3 = J2 + J3`, the others unchanged
+/// (the J3 note of `robot/joints.rs`). The same for speeds and accelerations.
 #[inline]
 pub fn controller_to_physical(j: &Vec6) -> Vec6 {
     let mut q = *j;
@@ -124,8 +141,8 @@ pub fn controller_to_physical(j: &Vec6) -> Vec6 {
     q
 }
 
-/// Physical joint angles to controller angles (`J3 = theta3 - theta2`).
-/// Works the same for speeds and accelerations.
+/// Physical joint angles to controller angles: `J3 = theta3 - theta2`, the others
+/// unchanged. The same for speeds and accelerations.
 #[inline]
 pub fn physical_to_controller(q: &Vec6) -> Vec6 {
     let mut j = *q;
@@ -134,8 +151,8 @@ pub fn physical_to_controller(q: &Vec6) -> Vec6 {
 }
 
 /// Generalized forces on the controller coordinates to generalized forces on the
-/// physical coordinates: `Q_theta = (dJ/dtheta)^T Q_J`. Since `J3 = theta3 - theta2`,
-/// a torque on the J3 coordinate acts on theta3 and, with the opposite sign, on theta2.
+/// physical coordinates: `Q_theta = (dJ/dtheta)^T Q_J`, so a torque on the J3 coordinate
+/// acts on theta3 and, with the opposite sign, on theta2.
 #[inline]
 pub fn controller_forces_to_physical(q_j: &Vec6) -> Vec6 {
     let mut q = *q_j;

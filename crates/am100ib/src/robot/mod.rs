@@ -2,12 +2,9 @@
 //! dynamics (one algorithm per file) and the drive train.
 //!
 //! # Angle conventions (read this first)
-//! - **Controller angles** `J1..J6` are what the teach pendant, the paper's tables and the
-//!   FMU's `joint[i].*` variables show. J3 is the forearm angle relative to the horizontal.
-//! - **Physical angles** `q` are the rotations of the six joint axes, each relative to its
-//!   parent link. They equal the controller angles except `q3 = J2 + J3` (Fanuc's J2/J3
-//!   interaction, `docs/robot.md`). Dynamics, motors and gears live on physical angles:
-//!   the J3 motor drives the physical J3 axis.
+//! **Controller angles** `J1..J6` (the teach pendant's, the FMUs' `joint[i].*`) and
+//! **physical angles** `q` (the joint axes', where dynamics, motors and gears live) differ
+//! in J3 alone: the J3 note, with the formula, is in `robot/joints.rs`.
 //!
 //! The two are kept apart by name: every `q`, `v`, `a` (angles, speeds, accelerations)
 //! and `tau` (torques) of this module is physical, and controller angles enter only

@@ -1,8 +1,8 @@
 //! The dynamics as a linear function of the inertial and drive parameters: the regressor
 //! `tau = Y(q, v, a) p` of the motor torques, and the base (identifiable) parameters.
 //!
-//! `q, v, a` are physical joint angles, speeds and accelerations (rad, rad/s, rad/s2;
-//! `theta3 = J2 + J3`), `tau` the driving torques on the six motor shafts (N.m), the FMU's
+//! `q, v, a` are physical joint angles, speeds and accelerations (rad, rad/s, rad/s2; the
+//! J3 note, `robot/joints.rs`), `tau` the driving torques on the six motor shafts (N.m), the FMU's
 //! `drive[i].torque` as delivered (= `motor[i].current * Kt`). Solving the equation of
 //! motion of [`RobotSystem`](super::RobotSystem) for the driving torque (no hard stop, no friction input):
 //!

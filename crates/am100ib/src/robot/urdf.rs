@@ -4,9 +4,9 @@
 //! - `base_link` is the WORLD frame (on the J1 axis at the J2 height; the base plate is
 //!   0.450 m below it). `link_1..link_6` are the link frames of [`JOINT_AXES`]:
 //!   parallel to WORLD in the zero pose, joint origins and signed axes as in the model.
-//! - Joint angles are **physical** (URDF has no coupled joints): `joint_3` is
-//!   `theta3 = J2 + J3`. Its limits are the widest range that the controller limits of
-//!   J2 and J3 allow (`J2min + J3min .. J2max + J3max`); the J3 limit itself applies to
+//! - Joint angles are **physical** (URDF has no coupled joints): `joint_3` is `theta3`
+//!   (the J3 note, `robot/joints.rs`). Its limits are the widest range that the controller
+//!   limits of J2 and J3 allow (`J2min + J3min .. J2max + J3max`); the J3 limit itself applies to
 //!   `joint_3 - joint_2`.
 //! - Link 6 carries the flange; the payload is a separate link `payload` fixed to
 //!   `flange` (skipped at zero mass), the tool centre point is `tool0`.

@@ -11,7 +11,7 @@ use crate::robot::{Vec6, N_JOINTS};
 /// integrated with the same scheme so that they are consistent with the motion.
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct State {
-    /// Physical joint angles (rad), `theta3 = J2 + J3`.
+    /// Physical joint angles (rad), not the controller's (the J3 note, `robot/joints.rs`).
     pub q: Vec6,
     /// Physical joint speeds (rad/s).
     pub v: Vec6,

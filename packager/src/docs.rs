@@ -15,14 +15,7 @@ use fmi2_export::FmuModel;
 
 use crate::drawing::zero_pose_svg;
 use crate::markdown;
-
-/// One section of the page: its anchor, heading and HTML body (without the heading).
-#[derive(Debug, Clone)]
-pub struct Section {
-    pub id: String,
-    pub title: String,
-    pub html: String,
-}
+use crate::section::Section;
 
 /// What the documentation of one FMU says beyond its variable table: the rest of
 /// the page is generic over the model.

@@ -20,6 +20,7 @@ mod drawing;
 mod generation_date;
 mod markdown;
 mod platform;
+mod section;
 
 use std::fs;
 use std::path::{Path, PathBuf};

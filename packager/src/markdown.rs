@@ -4,7 +4,7 @@
 
 use pulldown_cmark::{html, Event, HeadingLevel, Options, Parser, Tag, TagEnd};
 
-use crate::docs::Section;
+use crate::section::Section;
 
 /// The anchor of a heading: lower case, runs of other characters as one `-`.
 fn slug(title: &str) -> String {

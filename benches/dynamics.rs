@@ -27,7 +27,9 @@ use criterion::{black_box, criterion_group, criterion_main, Criterion};
 use fmi2_export::types::{fmi2FMUstate, fmi2Status::fmi2OK, fmi2True};
 use fmi2_export::variables::{Causality, VarType};
 
+// The FMI host, of which this binary uses a part; tests/fmi uses all of it (and reports what is dead).
 #[path = "../tests/support/fmi_host.rs"]
+#[allow(dead_code)]
 mod fmi_host;
 use fmi_host::{variables, vr_of};
 type R = fanuc_am100ib::robot_fmu::RobotFmu;

@@ -9,7 +9,9 @@ use am100ib::robot::{physical_to_controller, Vec6};
 use fanuc_am100ib::robot_fmu::RobotFmu;
 use fmi2_export::types::fmi2Status::fmi2OK;
 
+// The FMI host, of which this binary uses a part; tests/fmi uses all of it (and reports what is dead).
 #[path = "../tests/support/fmi_host.rs"]
+#[allow(dead_code)]
 mod fmi_host;
 #[path = "../tests/support/profile_start.rs"]
 mod profile_start;

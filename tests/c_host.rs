@@ -18,9 +18,14 @@
 //! a plain `cargo test`; `build/test` runs `cargo test --release --test c_host -- --ignored`.
 #![cfg(all(target_os = "linux", target_arch = "x86_64"))]
 
+// The table and its judge are this binary's; the in-process walker is tests/fmi's, which uses
+// all of the module (and reports what is dead).
 #[path = "support/conformance/mod.rs"]
+#[allow(dead_code)]
 mod conformance;
+// The FMI host, of which this binary uses a part; tests/fmi uses all of it (and reports what is dead).
 #[path = "support/fmi_host.rs"]
+#[allow(dead_code)]
 mod fmi_host;
 
 use std::io::Write;

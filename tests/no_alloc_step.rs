@@ -7,7 +7,9 @@
 //! counts the allocations made by the measuring thread.
 #![cfg(not(all(target_arch = "aarch64", target_vendor = "apple")))]
 
+// The FMI host, of which this binary uses a part; tests/fmi uses all of it (and reports what is dead).
 #[path = "support/fmi_host.rs"]
+#[allow(dead_code)]
 mod fmi_host;
 
 #[path = "support/counting_alloc.rs"]

@@ -4,8 +4,9 @@
 //! with model exchange (instances of both types, the 10 model-exchange functions among
 //! the calls).
 //!
-//! - In the test command: [`SHORT_RUN`] sequences of seed [`SEED`] per model
-//!   (seconds; the two tests run in parallel).
+//! - In the test command: [`SHORT_RUN`] sequences of seed [`SEED`] for each of the four
+//!   cases (robot, controller, each again with model exchange; seconds, the four tests in
+//!   parallel).
 //! - Long run (not in the test command): `build/fuzz` (the README's Reliability table), i.e.
 //!   `FUZZ_CALLS=10000000 cargo test --release --test fmi fuzz_api::long_fuzz_run -- --ignored --nocapture`:
 //!   four cases one after the other (robot, controller, each again with model exchange),

@@ -4,7 +4,9 @@
 //! (`experiments`) and the run-time choice of the compiled code path (`code_path`). One
 //! binary, not one per file: each is a fat-LTO link of the whole crate.
 
+// The FMI host, of which this binary uses a part; tests/fmi uses all of it (and reports what is dead).
 #[path = "../support/fmi_host.rs"]
+#[allow(dead_code)]
 mod fmi_host;
 
 mod code_path;

@@ -3,11 +3,14 @@
 //! C API `fmi2_export::api::*::<M>` (what a shared library's `fmi2*` symbols
 //! forward to), with its own message log.
 //!
+//! Dead code: `tests/fmi` uses every item, and there the compiler reports one that no
+//! test uses any more; the other binaries use a part and include the file with a narrow
+//! `#[allow(dead_code)]` on their `mod` line.
+//!
 //! Test logger: as in `tests/fmi/c_api.rs`, a non-variadic `extern "C"` function
 //! taking the one `char*` argument of the format `"%s"` as a sixth parameter,
 //! transmuted to the variadic pointer type (same passing on the System V
 //! x86-64 and Linux AArch64 ABIs; the test files are `cfg`-ed off on Apple arm64).
-#![allow(dead_code)]
 
 use std::ffi::{c_char, CStr, CString};
 use std::marker::PhantomData;
@@ -183,11 +186,6 @@ impl<M: FmuModel> Fmu<M> {
         f
     }
 
-    /// Free now (the drop then does nothing).
-    pub fn free(&mut self) {
-        unsafe { api::free_instance::<M>(self.c) };
-        self.c = null_mut();
-    }
     pub fn model(&self) -> &M {
         unsafe { api::model_of::<M>(self.c).unwrap() }
     }

@@ -12,7 +12,7 @@
 //! derivatives) to the bits of a fresh one.
 //!
 //! Used by `tests/fmi/fuzz_api.rs` (seeded random byte strings: a short run in the
-//! test command, a long one with `FUZZ_ITERATIONS`). Taking its input as bytes, it is
+//! test command, a long one by `build/fuzz`). Taking its input as bytes, it is
 //! ready to be driven by a coverage-guided cargo-fuzz target, which does not exist yet.
 //!
 //! Arguments stay within what is memory-safe to pass (the standard makes
@@ -29,7 +29,6 @@
 //! `fmi2Discard` is logged; after the sequence `fmi2Reset` works on every
 //! instance and a normal run then gives the same bits as a fresh instance;
 //! `fmi2FreeInstance` and `fmi2FreeFMUstate` release everything.
-#![allow(dead_code)]
 
 use std::ffi::{c_char, CString};
 use std::ptr::{null, null_mut};
@@ -218,6 +217,8 @@ fn vrs<M: Fuzzed>(b: &mut Bytes, n: usize) -> Vec<u32> {
         let vr = match b.u8() % 8 {
             0 => b.u32(),
             1 if !out.is_empty() => out[b.below(out.len())],
+            // Beside and past the tables' blocks: 99 and 107 border the drive torques
+            // (101-106), 2002 is the robot's second Boolean and unknown to the controller.
             2 => b.pick(&[u32::MAX, 99, 107, 2002, 1000 + 9999]),
             _ => b.pick(known_vrs::<M>()),
         };

@@ -3,7 +3,6 @@
 //! `examples/time_rk4_step` and `benches/dynamics.rs` (whose `fmi2_do_step_1ms` minus
 //! `rk4_step` is the fixed cost of a communication step only because both integrate this
 //! motion).
-#![allow(dead_code)]
 
 use am100ib::robot::{MotorInputs, Vec6};
 

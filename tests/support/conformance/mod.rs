@@ -23,7 +23,10 @@
 //! The same table is walked through the shipped binaries by the C host of
 //! `tests/c_host.rs` (linux64 natively, win64 under Wine): it makes the calls,
 //! [`judge`] gives the verdicts.
-#![allow(dead_code)]
+//!
+//! Dead code: `tests/fmi` uses every item, and there the compiler reports one that no
+//! test uses any more; `tests/c_host.rs` uses the table and [`judge`] and includes the
+//! module with a narrow `#[allow(dead_code)]` on its `mod` line.
 
 use std::ffi::{c_char, CStr, CString};
 use std::ptr::{null, null_mut};

@@ -24,7 +24,7 @@ use fanuc_am100ib::robot_fmu::RobotFmu;
 use fmi2_export::state_machine::State;
 use fmi2_export::types::fmi2Status::*;
 use fmi2_export::FmuModel;
-use fmi_host::Fmu;
+use fmi_host::{vr_of, Fmu};
 
 // The Subject adapter of RobotFmu is in tests/support/conformance/subjects.rs.
 
@@ -74,6 +74,7 @@ fn serialized_states_of_another_version_or_truncated_are_refused_through_the_exp
     let mut other_version = good.clone();
     other_version[16] = if other_version[16] == b'9' { b'8' } else { b'9' };
     let theirs = String::from_utf8(other_version[16..16 + version.len()].to_vec()).unwrap();
+    let angles = [1, 2, 3].map(|i| vr_of::<RobotFmu>(&format!("joint[{i}].angle")));
 
     let cases: Vec<(&str, Vec<u8>, String)> = vec![
         ("another FMU version", other_version, format!("state is from FMU version {theirs}")),
@@ -86,7 +87,7 @@ fn serialized_states_of_another_version_or_truncated_are_refused_through_the_exp
         let b = conformance::in_state::<RobotFmu>(State::Instantiated);
         b.init();
         b.advance(0.01);
-        (0..20).map(|_| (b.advance(0.01), b.get_real(&[201, 202, 203]).1)).collect::<Vec<_>>()
+        (0..20).map(|_| (b.advance(0.01), b.get_real(&angles).1)).collect::<Vec<_>>()
     };
     for (what, bytes, needle) in cases {
         let b = Fmu::<RobotFmu>::new("restored");
@@ -105,7 +106,7 @@ fn serialized_states_of_another_version_or_truncated_are_refused_through_the_exp
         assert_eq!(unsafe { crate::fmi2SetFMUstate(b.c, s) }, fmi2OK);
         assert_eq!(unsafe { crate::fmi2FreeFMUstate(b.c, &mut s) }, fmi2OK);
         assert_eq!(b.state(), State::StepComplete);
-        let got: Vec<_> = (0..20).map(|_| (b.advance(0.01), b.get_real(&[201, 202, 203]).1)).collect();
+        let got: Vec<_> = (0..20).map(|_| (b.advance(0.01), b.get_real(&angles).1)).collect();
         assert_eq!(got.len(), expected.len());
         for (g, e) in got.iter().zip(&expected) {
             assert_eq!(g.0, e.0);

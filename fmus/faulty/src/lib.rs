@@ -9,11 +9,18 @@
 mod faulty;
 
 use fanuc_am100ib::robot_fmu::RobotFmu;
+use fmi2_export::FmuModel;
 
 impl faulty::FaultInput for RobotFmu {
     /// drive[2].friction: the robot's conformance `Subject::REAL_INPUT`
     /// (`tests/support/conformance/subjects.rs`), on which the walker arms the fault.
-    const FAULT_INPUT: u32 = 112;
+    fn fault_input() -> u32 {
+        RobotFmu::variables()
+            .into_iter()
+            .find(|v| v.name == "drive[2].friction")
+            .expect("the robot has drive[2].friction")
+            .value_reference
+    }
 }
 
 fmi2_export::export_fmi2!(faulty::Faulty<RobotFmu>);

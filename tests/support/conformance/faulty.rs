@@ -9,17 +9,28 @@ use fmi2_export::{FmuModel, ModelError, StepOutcome};
 
 /// Which Real input arms the fault (any input the model accepts).
 pub trait FaultInput: FmuModel {
-    const FAULT_INPUT: u32;
+    /// Its value reference (looked up by name, once per instance).
+    fn fault_input() -> u32;
 }
 
 /// The value of the fault input that arms the injected panic of [`Faulty`].
 pub const FAULT_VALUE: f64 = -6.0221e23;
 
-/// `M` with one injected fault: once `M::FAULT_INPUT` holds [`FAULT_VALUE`], `do_step`
+/// `M` with one injected fault: once `M::fault_input()` holds [`FAULT_VALUE`], `do_step`
 /// panics. Everything else is `M`'s (its table, projected onto the wrapper).
 #[derive(Clone)]
 pub struct Faulty<M> {
     inner: M,
+    /// `M::fault_input()`, looked up when the instance is made.
+    fault_input: u32,
+}
+
+impl<M: FaultInput> Faulty<M> {
+    /// Whether the fault input holds [`FAULT_VALUE`] (the next step, or in model exchange
+    /// the next derivatives, panic).
+    pub fn armed(&self) -> bool {
+        M::table().get::<f64>(&self.inner, self.fault_input, Phase::Initialized) == Some(FAULT_VALUE)
+    }
 }
 
 impl<M> Faulty<M> {
@@ -47,7 +58,7 @@ impl<M: FaultInput> FmuModel for Faulty<M> {
         M::default_experiment()
     }
     fn new() -> Self {
-        Faulty { inner: M::new() }
+        Faulty { inner: M::new(), fault_input: M::fault_input() }
     }
     fn values_changed(&mut self) {
         self.inner.values_changed()
@@ -59,7 +70,7 @@ impl<M: FaultInput> FmuModel for Faulty<M> {
         self.inner.exit_initialization()
     }
     fn do_step(&mut self, time: f64, step: f64) -> StepOutcome {
-        if M::table().get::<f64>(&self.inner, M::FAULT_INPUT, Phase::Initialized) == Some(FAULT_VALUE) {
+        if self.armed() {
             panic!("injected fault (conformance test)");
         }
         self.inner.do_step(time, step)

@@ -150,7 +150,9 @@ pub trait Subject: FmuModel {
 
 // `Faulty<M>` arms its panic on `M`'s `REAL_INPUT`.
 impl<M: Subject> FaultInput for M {
-    const FAULT_INPUT: u32 = M::REAL_INPUT;
+    fn fault_input() -> u32 {
+        M::REAL_INPUT
+    }
 }
 
 // The variable constants of `M` serve `Faulty<M>` too.

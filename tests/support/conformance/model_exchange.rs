@@ -14,7 +14,6 @@ use std::ptr::null_mut;
 use fmi2_export::api;
 use fmi2_export::model_exchange as me;
 use fmi2_export::state_machine::State;
-use fmi2_export::table::Phase;
 use fmi2_export::types::fmi2Status::*;
 use fmi2_export::types::*;
 use fmi2_export::{EventInfo, FmuModel, ModelError, ModelExchange, StepEvent};
@@ -116,7 +115,7 @@ impl<M: Subject + ModelExchange> ModelExchange for Faulty<M> {
         self.inner_mut().set_continuous_states(x)
     }
     fn derivatives(&self, dx: &mut [f64]) -> Result<(), ModelError> {
-        if M::table().get::<f64>(self.inner(), M::REAL_INPUT, Phase::Initialized) == Some(FAULT_VALUE) {
+        if self.armed() {
             panic!("injected fault (conformance test)");
         }
         self.inner().derivatives(dx)

@@ -1,12 +1,14 @@
 //! The [`Subject`] adapters of the two real models, shared by their reliability tests
 //! (`tests/fmi/robot_reliability.rs`, `tests/fmi/controller_reliability.rs`) and the walk through
-//! the shipped binaries (`tests/c_host.rs`).
+//! the shipped binaries (`tests/c_host.rs`). The functions look their variables up by name;
+//! the trait's two constants cannot (a table is not built at compile time), and those tests'
+//! `the_subject_value_references_are_the_named_variables` check which variables they are.
 
 use fanuc_am100ib::controller_fmu::ControllerFmu;
 use fanuc_am100ib::robot_fmu::RobotFmu;
-use fmi2_export::FmuModel;
 
 use super::Subject;
+use crate::fmi_host::vr_of;
 
 impl Subject for RobotFmu {
     // drive[2].friction (also fmus/faulty/'s fault input): not limited like the driving torque
@@ -18,7 +20,7 @@ impl Subject for RobotFmu {
         None
     }
     fn boolean() -> Option<u32> {
-        Some(2001) // hardStops.enabled
+        Some(vr_of::<Self>("hardStops.enabled"))
     }
 }
 
@@ -27,17 +29,9 @@ impl Subject for ControllerFmu {
     const DISCARDING_INPUT: Option<f64> = None; // static: every step completes
     const REAL: u32 = 101; // drive[1].torque
     fn integer() -> Option<u32> {
-        Some(controller_vr("trajectory.experiment"))
+        Some(vr_of::<Self>("trajectory.experiment"))
     }
     fn boolean() -> Option<u32> {
         None
     }
-}
-
-fn controller_vr(name: &str) -> u32 {
-    ControllerFmu::variables()
-        .into_iter()
-        .find(|v| v.name == name)
-        .unwrap_or_else(|| panic!("no {name}"))
-        .value_reference
 }

@@ -1,6 +1,6 @@
 //! Speed of the dynamics algorithms, of one integration step and of the FMU's step through
 //! its C API.
-//! Run: `cargo bench --bench dynamics` (figures in PERFORMANCE.md and the README).
+//! Run: `cargo bench --bench dynamics` (figures in PERFORMANCE.md and docs/speed.md).
 //! `forward_dynamics`, `inverse_dynamics`, `rk4_step` and `advance` are entry points and run the
 //! AVX2 compilation on a CPU that has it (crates/am100ib/src/cpu.rs); the others are kernels called
 //! directly, i.e. the baseline compilation.

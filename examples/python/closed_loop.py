@@ -17,7 +17,7 @@ Orderings:
   starts at 0.0, every FMU steps on the connector values of the previous step, the
   connections are applied after all steps, and the time is accumulated (`t += step`). The
   torques then lag the measurement by one step, and in the very first step the controller
-  sees zero angles and the robot zero torque (a start transient, see the README, "Experiments").
+  sees zero angles and the robot zero torque (a start transient, see docs/masters.md).
 
 All angles are controller angles (J3 to the horizontal) in SI units, as the FMUs exchange them.
 

@@ -7,7 +7,7 @@
 //! - In the test command: [`SHORT_RUN`] sequences of seed [`SEED`] for each of the four
 //!   cases (robot, controller, each again with model exchange; seconds, the four tests in
 //!   parallel).
-//! - Long run (not in the test command): `build/fuzz` (the README's Reliability table), i.e.
+//! - Long run (not in the test command): `build/fuzz` (the Reliability table of docs/reliability.md), i.e.
 //!   `FUZZ_CALLS=10000000 cargo test --release --test fmi fuzz_api::long_fuzz_run -- --ignored --nocapture`:
 //!   four cases one after the other (robot, controller, each again with model exchange),
 //!   each up to `FUZZ_CALLS` calls, `FUZZ_ITERATIONS` sequences or `FUZZ_SECONDS` seconds,

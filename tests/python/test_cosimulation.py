@@ -2,7 +2,7 @@
 from saved states, reset, logging, the laws of mechanics seen through the outputs, and the
 refusal of bad steps.
 
-Conventions used below (README.md, docs/robot.md): joint[i].* are controller
+Conventions used below (docs/robot.md): joint[i].* are controller
 quantities; the physical J3 axis angle is J2 + J3. J2 turns about +y of WORLD, J3 (physical)
 about -y. Every value is SI.
 """

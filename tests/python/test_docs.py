@@ -5,6 +5,8 @@
   resolves, and every file ARCHITECTURE.md names exists.
 - The FMU documentation has its contents, the zero-pose drawing, the DH table, the equations
   and the limitations, with every contents entry an anchor of the page.
+- docs/README.md lists every page; docs/variables.md and docs/controller.md name every input and
+  output of the two FMUs.
 - The project has the licence its Cargo.toml declares.
 """
 import re
@@ -119,8 +121,40 @@ def test_license_is_the_one_cargo_declares(repo_root):
     assert text.startswith("MIT License") and "WITHOUT WARRANTY OF ANY KIND" in text
 
 
-@pytest.mark.parametrize("page", ["robot.md", "validation.md", "experiments.md", "parameters.md", "model.md", "programs.md",
-                                  "replay.md", "identification.md"])
-def test_docs_pages_exist_and_are_linked_from_the_index(repo_root, page):
-    assert (repo_root / "docs" / page).is_file()
-    assert f"({page})" in (repo_root / "docs" / "README.md").read_text()
+def test_every_docs_page_is_in_the_index(repo_root):
+    pages = sorted(p.name for p in (repo_root / "docs").glob("*.md") if p.name != "README.md")
+    assert len(pages) >= 15, pages
+    index = (repo_root / "docs" / "README.md").read_text()
+    missing = [page for page in pages if f"({page})" not in index]
+    assert not missing, f"docs/README.md does not list {missing}"
+
+
+def _summary_names(text):
+    """Every `name` in backticks in a page's variable tables, with brace groups such as
+    tcp.x/y/z expanded (tcp.x, tcp.y, tcp.z), and a token that starts with a dot (`.speed`
+    after `reference[i].external.angle`) read on the head of the name before it."""
+    names = set()
+    head = ""
+    for token in re.findall(r"`([^`]+)`", text):
+        if token.startswith(".") and head:
+            token = head + token
+        head, _, tail = token.rpartition(".")
+        for part in tail.split("/"):
+            names.add(f"{head}.{part}" if head else part)
+    return names
+
+
+def _unnamed_inputs_and_outputs(page, model_description):
+    names = _summary_names(page.read_text(encoding="utf-8"))
+    return sorted({re.sub(r"\[\d+\]", "[i]", v.name) for v in model_description.modelVariables
+                   if v.causality in ("input", "output")} - names)
+
+
+def test_variables_page_names_every_input_and_output_of_the_robot(repo_root, model_description):
+    missing = _unnamed_inputs_and_outputs(repo_root / "docs" / "variables.md", model_description)
+    assert not missing, f"docs/variables.md misses {missing}"
+
+
+def test_controller_page_names_every_input_and_output_of_the_controller(repo_root, controller_model_description):
+    missing = _unnamed_inputs_and_outputs(repo_root / "docs" / "controller.md", controller_model_description)
+    assert not missing, f"docs/controller.md misses {missing}"

@@ -1,4 +1,4 @@
-"""The identification tool (tools/identify, README "Identification").
+"""The identification tool (tools/identify, docs/identification.md).
 
 - The numpy regressor equals the Rust one (crates/am100ib/src/robot/regressor.rs, through the reference
   file its tests write), its link part equals Pinocchio's computeJointTorqueRegressor on the

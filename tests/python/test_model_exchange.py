@@ -33,7 +33,7 @@ def test_model_exchange_with_cvode_equals_co_simulation_through_an_impact(fmu_pa
 def test_the_closed_loop_in_model_exchange_tracks_and_reaches_the_stop_pose(fmu_path, controller_fmu_path):
     """Experiment 1 with both FMUs in model exchange, integrated as one system by CVode (the
     continuous-time loop: no sampling, no hold): the stop pose within 0.05 deg, and tracking
-    far closer than the sequential co-simulation loop at 1 ms (8.7e-4 deg, README), whose
+    far closer than the sequential co-simulation loop at 1 ms (8.7e-4 deg, docs/masters.md), whose
     error is the torque held over each step."""
     rows, stats = runs.closed_loop_model_exchange(fmu_path, controller_fmu_path)
     errors = np.degrees(np.abs(rows[:, 7:13]))

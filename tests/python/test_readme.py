@@ -1,41 +1,43 @@
-"""The README's variable summary names every input and output of the FMU, and its
-minimal FMPy example runs as written."""
+"""The README is the front door: its first FMPy example runs as written, it stays a few screens
+long, and it leads to every page of the reference in docs/ (directly or through the index)."""
 import re
+
+# The README says what the project is, the two commands, what you get, a first run and where to
+# read on; the reference lives in docs/. Beyond this it is turning back into the manual.
+FRONT_DOOR_LINES = 150
 
 
 def _readme(repo_root):
     return (repo_root / "README.md").read_text(encoding="utf-8")
 
 
-def _summary_names(text):
-    """Every `name` in backticks in the README's Variables section, with brace
-    groups such as tcp.x/y/z expanded (tcp.x, tcp.y, tcp.z)."""
-    section = text.split("## Variables", 1)[1].split("\n## ", 1)[0]
-    names = set()
-    for token in re.findall(r"`([^`]+)`", section):
-        head, _, tail = token.rpartition(".")
-        for part in tail.split("/"):
-            names.add(f"{head}.{part}" if head else part)
-    return names
-
-
-def test_readme_summary_names_every_input_and_output(repo_root, model_description):
-    names = _summary_names(_readme(repo_root))
-    missing = []
-    for v in model_description.modelVariables:
-        if v.causality not in ("input", "output"):
-            continue
-        generic = re.sub(r"\[\d+\]", "[i]", v.name)
-        if generic not in names:
-            missing.append(v.name)
-    assert not missing, f"README's Variables section misses {sorted(set(missing))}"
-
-
 def test_readme_fmpy_example_runs(repo_root, fmu_path, model_description):
     text = _readme(repo_root)
-    example = text.split("## Using the FMU from FMPy", 1)[1].split("```python", 1)[1].split("```", 1)[0]
+    example = text.split("## A first run from FMPy", 1)[1].split("```python", 1)[1].split("```", 1)[0]
     example = example.replace('"target/fmu/FanucAM100iB.fmu"', repr(fmu_path))
     scope = {}
     exec(compile(example, "README example", "exec"), scope)
     result = scope["result"]
     assert result["time"][-1] == float(model_description.defaultExperiment.stopTime)
+
+
+def test_readme_is_a_front_door(repo_root):
+    text = _readme(repo_root)
+    lines = text.count("\n")
+    assert lines <= FRONT_DOOR_LINES, f"README.md has {lines} lines: move reference material to docs/"
+    headings = re.findall(r"(?m)^## (.+)$", text)
+    for heading in ["Two commands", "What you get", "A first run from FMPy", "Where to read on"]:
+        assert heading in headings, (heading, headings)
+    for command in ["`build/demo`", "`build/test`", "`build/live`"]:
+        assert command in text, command
+
+
+def test_readme_leads_to_every_docs_page(repo_root):
+    """Each docs page is linked from the README itself or from docs/README.md, which the README
+    links: a page nobody links is a page nobody finds."""
+    readme = _readme(repo_root)
+    assert "(docs/README.md)" in readme
+    index = (repo_root / "docs" / "README.md").read_text(encoding="utf-8")
+    unlinked = [p.name for p in sorted((repo_root / "docs").glob("*.md"))
+                if p.name != "README.md" and f"(docs/{p.name}" not in readme and f"({p.name})" not in index]
+    assert not unlinked, f"docs pages linked from neither README.md nor docs/README.md: {unlinked}"

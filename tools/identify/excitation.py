@@ -37,7 +37,7 @@ SAMPLES = 100  # points per period (every 0.1 s) for the condition number and th
 LIMIT_MARGIN = 0.1  # of each joint's range, on each side
 SPEED_FRACTION = 0.8
 TORQUE_FRACTION = 0.5
-# The default criterion, by the proof (README, Identification): optimised for the condition
+# The default criterion, by the proof (docs/identification.md): optimised for the condition
 # number the wrist moved slowly and link 6's inertia came out 17 % off; optimised for the
 # parameters' relative precision every base parameter came out within 1 %.
 CRITERION = "precision"

@@ -75,7 +75,7 @@ def _columns(header, stems, path, what, required=True):
             raise LogError(f"{path}: has {', '.join(have)} but not {', '.join(missing)}: give all six axes")
     if required:
         options = " or ".join(", ".join(s.format(i) for i in (1, 2)) + " .. " + s.format(6) for s, _ in stems)
-        raise LogError(f"{path}: no {what} columns: the header needs {options} (see the README, Identification)")
+        raise LogError(f"{path}: no {what} columns: the header needs {options} (see docs/identification.md, The log)")
     return None, None
 
 

@@ -1,6 +1,13 @@
-"""The README is the front door: its first FMPy example runs as written, it stays a few screens
-long, and it leads to every page of the reference in docs/ (directly or through the index)."""
+"""The README is the front door: its first FMPy example runs as written, the summary it shows
+for build/demo is the one the demo prints, it stays a few screens long, and it leads to every page
+of the reference in docs/ (directly or through the index)."""
+import io
+import pathlib
 import re
+import sys
+
+sys.path.insert(0, str(pathlib.Path(__file__).resolve().parents[2] / "examples" / "python"))
+import experiment  # noqa: E402
 
 # The README says what the project is, the two commands, what you get, a first run and where to
 # read on; the reference lives in docs/. Beyond this it is turning back into the manual.
@@ -19,6 +26,17 @@ def test_readme_fmpy_example_runs(repo_root, fmu_path, model_description):
     exec(compile(example, "README example", "exec"), scope)
     result = scope["result"]
     assert result["time"][-1] == float(model_description.defaultExperiment.stopTime)
+
+
+def test_readme_shows_what_build_demo_prints(repo_root, fmu_path, controller_fmu_path, tmp_path):
+    text = _readme(repo_root)
+    shown = text.split("`build/demo` ends with", 1)[1].split("```\n", 1)[1].split("```", 1)[0]
+    summary = experiment.experiment(fmu_path, 1, controller_fmu_path, out=tmp_path, quiet=True, replay_page=False)
+    printed = io.StringIO()
+    experiment.print_summary(summary, printed)
+    # The last line shown names the files build/demo writes (results/), here in tmp_path.
+    assert shown.splitlines()[:-1] == printed.getvalue().splitlines()
+    assert shown.splitlines()[-1].startswith("  results in results/experiment01.csv")
 
 
 def test_readme_is_a_front_door(repo_root):

@@ -2,7 +2,8 @@
 
 - Nothing points at material a user does not have (the engineers' reference folder, its
   notes file, source constants); every relative link of the README, ARCHITECTURE.md and docs/
-  resolves, and every file ARCHITECTURE.md names exists.
+  resolves, to a heading of the page when it names one, and every file ARCHITECTURE.md names
+  exists.
 - The FMU documentation has its contents, the zero-pose drawing, the DH table, the equations
   and the limitations, with every contents entry an anchor of the page.
 - docs/README.md lists every page; docs/variables.md and docs/controller.md name every input and
@@ -50,6 +51,30 @@ def test_relative_links_of_the_readme_and_docs_resolve(repo_root):
                 continue
             path = (page.parent / target.split("#")[0]).resolve()
             if not path.exists():
+                broken.append((str(page.relative_to(repo_root)), target))
+    assert not broken, broken
+
+
+def github_anchor(heading):
+    """The anchor GitHub gives a Markdown heading: lower case, punctuation but hyphens dropped,
+    spaces to hyphens."""
+    return re.sub(r"[^\w\- ]", "", heading.strip().lower()).replace(" ", "-")
+
+
+def test_anchors_of_the_readme_and_docs_links_exist(repo_root):
+    """A link to `page.md#part` (or `#part` on the same page) names a heading of that page, so a
+    renamed section cannot leave links that land at the top of a page."""
+    broken = []
+    for page in user_markdown(repo_root):
+        for target in MARKDOWN_LINK.findall(page.read_text()):
+            if "://" in target or "#" not in target:
+                continue
+            path, anchor = target.split("#", 1)
+            linked = (page.parent / path).resolve() if path else page
+            if linked.suffix != ".md" or not linked.exists():
+                continue
+            headings = re.findall(r"(?m)^#+ (.+)$", linked.read_text())
+            if anchor not in {github_anchor(h) for h in headings}:
                 broken.append((str(page.relative_to(repo_root)), target))
     assert not broken, broken
 

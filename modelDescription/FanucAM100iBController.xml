@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="Fanuc AM100iB controller" guid="{eee680e9-9c5d-a6a6-d10b-188d4f6b952e}" description="Controller of the Fanuc AM100iB: a synchronised point-to-point reference trajectory (quintic time scaling, all moving joints start and stop together, within the joint speed limits times the speed override, dwells before and after; one of the paper's 11 experiments or given start and stop angles) and computed-torque control (inverse dynamics of its robot model, the robot FMU's parameters declared here too, at the reference, through the gears and rotor inertias, friction feedforward, PD feedback critically damped at control.bandwidth; after each step on the state predicted one step ahead with the robot model, for Jacobi masters; within the drives' peak torques). Measured joint angles and speeds in, driving torque of each motor out. With reference.source = 1 it follows a reference streamed by the master instead (reference[i].external.angle/speed/acceleration: a jog or a pose stream)." version="0.1.0" license="MIT" generationTool="fanuc_am100ib 0.1.0 (Rust)" variableNamingConvention="structured" numberOfEventIndicators="0">
+<fmiModelDescription fmiVersion="2.0" modelName="Fanuc AM100iB controller" guid="{ac740892-2440-1370-5a8b-1c3b9a568a36}" description="Controller of the Fanuc AM100iB: a synchronised point-to-point reference trajectory (quintic time scaling, all moving joints start and stop together, within the joint speed limits times the speed override, dwells before and after; one of the paper's 11 experiments or given start and stop angles) and computed-torque control (inverse dynamics of its robot model, the robot FMU's parameters declared here too, at the reference, through the gears and rotor inertias, friction feedforward, PD feedback critically damped at control.bandwidth; after each step on the state predicted one step ahead with the robot model, for Jacobi masters; within the drives' peak torques). Measured joint angles and speeds in, driving torque of each motor out. With reference.source = 1 it follows a reference streamed by the master instead (reference[i].external.angle/speed/acceleration: a jog or a pose stream)." version="0.1.0" license="MIT" generationTool="fanuc_am100ib 0.1.0 (Rust)" variableNamingConvention="structured" numberOfEventIndicators="0">
   <ModelExchange modelIdentifier="FanucAM100iBController" needsExecutionTool="false" completedIntegratorStepNotNeeded="true" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
   <CoSimulation modelIdentifier="FanucAM100iBController" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="false" maxOutputDerivativeOrder="0" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
   <UnitDefinitions>
@@ -66,22 +66,22 @@
     <ScalarVariable name="time" valueReference="0" description="simulation time" causality="independent" variability="continuous">
       <Real unit="s"/>
     </ScalarVariable>
-    <ScalarVariable name="drive[1].torque" valueReference="101" description="driving torque for motor shaft 1 (the robot's drive[1].torque): inverse dynamics at the reference (rotor inertia included) through the gear, plus the friction model at the reference speed, plus PD feedback on the measured angles and speeds when they are set, after a step on the state predicted for the step's end (for a Jacobi master); within the drive's peak torque drive[1].peakTorque" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="drive[1].torque" valueReference="101" description="driving torque for motor shaft 1 (the robot's drive[1].torque): inverse dynamics at the reference (rotor inertia included) through the gear, plus the friction model at the reference speed, plus PD feedback on the measured angles and speeds when they are set, after a step on the state predicted for the step's end (for a Jacobi master; control.prediction); within the drive's peak torque drive[1].peakTorque" causality="output" variability="continuous" initial="calculated">
       <Real unit="N.m"/>
     </ScalarVariable>
-    <ScalarVariable name="drive[2].torque" valueReference="102" description="driving torque for motor shaft 2 (the robot's drive[2].torque): inverse dynamics at the reference (rotor inertia included) through the gear, plus the friction model at the reference speed, plus PD feedback on the measured angles and speeds when they are set, after a step on the state predicted for the step's end (for a Jacobi master); within the drive's peak torque drive[2].peakTorque" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="drive[2].torque" valueReference="102" description="driving torque for motor shaft 2 (the robot's drive[2].torque): inverse dynamics at the reference (rotor inertia included) through the gear, plus the friction model at the reference speed, plus PD feedback on the measured angles and speeds when they are set, after a step on the state predicted for the step's end (for a Jacobi master; control.prediction); within the drive's peak torque drive[2].peakTorque" causality="output" variability="continuous" initial="calculated">
       <Real unit="N.m"/>
     </ScalarVariable>
-    <ScalarVariable name="drive[3].torque" valueReference="103" description="driving torque for motor shaft 3 (the robot's drive[3].torque): inverse dynamics at the reference (rotor inertia included) through the gear, plus the friction model at the reference speed, plus PD feedback on the measured angles and speeds when they are set, after a step on the state predicted for the step's end (for a Jacobi master); within the drive's peak torque drive[3].peakTorque" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="drive[3].torque" valueReference="103" description="driving torque for motor shaft 3 (the robot's drive[3].torque): inverse dynamics at the reference (rotor inertia included) through the gear, plus the friction model at the reference speed, plus PD feedback on the measured angles and speeds when they are set, after a step on the state predicted for the step's end (for a Jacobi master; control.prediction); within the drive's peak torque drive[3].peakTorque" causality="output" variability="continuous" initial="calculated">
       <Real unit="N.m"/>
     </ScalarVariable>
-    <ScalarVariable name="drive[4].torque" valueReference="104" description="driving torque for motor shaft 4 (the robot's drive[4].torque): inverse dynamics at the reference (rotor inertia included) through the gear, plus the friction model at the reference speed, plus PD feedback on the measured angles and speeds when they are set, after a step on the state predicted for the step's end (for a Jacobi master); within the drive's peak torque drive[4].peakTorque" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="drive[4].torque" valueReference="104" description="driving torque for motor shaft 4 (the robot's drive[4].torque): inverse dynamics at the reference (rotor inertia included) through the gear, plus the friction model at the reference speed, plus PD feedback on the measured angles and speeds when they are set, after a step on the state predicted for the step's end (for a Jacobi master; control.prediction); within the drive's peak torque drive[4].peakTorque" causality="output" variability="continuous" initial="calculated">
       <Real unit="N.m"/>
     </ScalarVariable>
-    <ScalarVariable name="drive[5].torque" valueReference="105" description="driving torque for motor shaft 5 (the robot's drive[5].torque): inverse dynamics at the reference (rotor inertia included) through the gear, plus the friction model at the reference speed, plus PD feedback on the measured angles and speeds when they are set, after a step on the state predicted for the step's end (for a Jacobi master); within the drive's peak torque drive[5].peakTorque" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="drive[5].torque" valueReference="105" description="driving torque for motor shaft 5 (the robot's drive[5].torque): inverse dynamics at the reference (rotor inertia included) through the gear, plus the friction model at the reference speed, plus PD feedback on the measured angles and speeds when they are set, after a step on the state predicted for the step's end (for a Jacobi master; control.prediction); within the drive's peak torque drive[5].peakTorque" causality="output" variability="continuous" initial="calculated">
       <Real unit="N.m"/>
     </ScalarVariable>
-    <ScalarVariable name="drive[6].torque" valueReference="106" description="driving torque for motor shaft 6 (the robot's drive[6].torque): inverse dynamics at the reference (rotor inertia included) through the gear, plus the friction model at the reference speed, plus PD feedback on the measured angles and speeds when they are set, after a step on the state predicted for the step's end (for a Jacobi master); within the drive's peak torque drive[6].peakTorque" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="drive[6].torque" valueReference="106" description="driving torque for motor shaft 6 (the robot's drive[6].torque): inverse dynamics at the reference (rotor inertia included) through the gear, plus the friction model at the reference speed, plus PD feedback on the measured angles and speeds when they are set, after a step on the state predicted for the step's end (for a Jacobi master; control.prediction); within the drive's peak torque drive[6].peakTorque" causality="output" variability="continuous" initial="calculated">
       <Real unit="N.m"/>
     </ScalarVariable>
     <ScalarVariable name="joint[1].angle" valueReference="201" description="measured angle of J1 (the robot's joint[1].angle)" causality="input" variability="continuous">
@@ -768,6 +768,9 @@
     <ScalarVariable name="control.bandwidth" valueReference="3030" description="natural frequency f &gt; 0 of the PD feedback, both poles of every axis at w = 2 pi f (critically damped): Kp = w^2, Kd = 2 w in acceleration units" causality="parameter" variability="fixed">
       <Real unit="Hz" start="10"/>
     </ScalarVariable>
+    <ScalarVariable name="control.prediction" valueReference="3031" description="after each step, the torque for the robot's state predicted one step ahead with the controller's model (true: what a Jacobi master, which steps both FMUs before exchanging, applies next) or for the last measurement (false: a sequential master sets the next measurement before it reads the torque, so its results are the same to the bit, without the prediction's cost; also right for a master that steps the robot first and gives the controller the robot's outputs at the step's end)" causality="parameter" variability="fixed">
+      <Boolean start="true"/>
+    </ScalarVariable>
     <ScalarVariable name="trajectory.experiment" valueReference="3040" description="the paper's motion experiment 1..11 (its start and stop angles); 0: from trajectory.start[i] to trajectory.stop[i]" causality="parameter" variability="fixed">
       <Integer start="1"/>
     </ScalarVariable>
@@ -834,30 +837,30 @@
   </ModelVariables>
   <ModelStructure>
     <Outputs>
-      <Unknown index="2" dependencies="8 9 10 11 12 13 14 15 16 17 18 19 239 240 241 242 243 244 245 246 247 248 249 250 251 252 253 254 255 256" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="3" dependencies="8 9 10 11 12 13 14 15 16 17 18 19 239 240 241 242 243 244 245 246 247 248 249 250 251 252 253 254 255 256" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="4" dependencies="8 9 10 11 12 13 14 15 16 17 18 19 239 240 241 242 243 244 245 246 247 248 249 250 251 252 253 254 255 256" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="5" dependencies="8 9 10 11 12 13 14 15 16 17 18 19 239 240 241 242 243 244 245 246 247 248 249 250 251 252 253 254 255 256" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="6" dependencies="8 9 10 11 12 13 14 15 16 17 18 19 239 240 241 242 243 244 245 246 247 248 249 250 251 252 253 254 255 256" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="7" dependencies="8 9 10 11 12 13 14 15 16 17 18 19 239 240 241 242 243 244 245 246 247 248 249 250 251 252 253 254 255 256" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="20" dependencies="239 245 251" dependenciesKind="dependent dependent dependent"/>
-      <Unknown index="21" dependencies="240 246 252" dependenciesKind="dependent dependent dependent"/>
-      <Unknown index="22" dependencies="241 247 253" dependenciesKind="dependent dependent dependent"/>
-      <Unknown index="23" dependencies="242 248 254" dependenciesKind="dependent dependent dependent"/>
-      <Unknown index="24" dependencies="243 249 255" dependenciesKind="dependent dependent dependent"/>
-      <Unknown index="25" dependencies="244 250 256" dependenciesKind="dependent dependent dependent"/>
-      <Unknown index="26" dependencies="239 245 251" dependenciesKind="dependent dependent dependent"/>
-      <Unknown index="27" dependencies="240 246 252" dependenciesKind="dependent dependent dependent"/>
-      <Unknown index="28" dependencies="241 247 253" dependenciesKind="dependent dependent dependent"/>
-      <Unknown index="29" dependencies="242 248 254" dependenciesKind="dependent dependent dependent"/>
-      <Unknown index="30" dependencies="243 249 255" dependenciesKind="dependent dependent dependent"/>
-      <Unknown index="31" dependencies="244 250 256" dependenciesKind="dependent dependent dependent"/>
-      <Unknown index="32" dependencies="8 239 245 251" dependenciesKind="dependent dependent dependent dependent"/>
-      <Unknown index="33" dependencies="9 240 246 252" dependenciesKind="dependent dependent dependent dependent"/>
-      <Unknown index="34" dependencies="10 241 247 253" dependenciesKind="dependent dependent dependent dependent"/>
-      <Unknown index="35" dependencies="11 242 248 254" dependenciesKind="dependent dependent dependent dependent"/>
-      <Unknown index="36" dependencies="12 243 249 255" dependenciesKind="dependent dependent dependent dependent"/>
-      <Unknown index="37" dependencies="13 244 250 256" dependenciesKind="dependent dependent dependent dependent"/>
+      <Unknown index="2" dependencies="8 9 10 11 12 13 14 15 16 17 18 19 240 241 242 243 244 245 246 247 248 249 250 251 252 253 254 255 256 257" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="3" dependencies="8 9 10 11 12 13 14 15 16 17 18 19 240 241 242 243 244 245 246 247 248 249 250 251 252 253 254 255 256 257" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="4" dependencies="8 9 10 11 12 13 14 15 16 17 18 19 240 241 242 243 244 245 246 247 248 249 250 251 252 253 254 255 256 257" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="5" dependencies="8 9 10 11 12 13 14 15 16 17 18 19 240 241 242 243 244 245 246 247 248 249 250 251 252 253 254 255 256 257" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="6" dependencies="8 9 10 11 12 13 14 15 16 17 18 19 240 241 242 243 244 245 246 247 248 249 250 251 252 253 254 255 256 257" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="7" dependencies="8 9 10 11 12 13 14 15 16 17 18 19 240 241 242 243 244 245 246 247 248 249 250 251 252 253 254 255 256 257" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="20" dependencies="240 246 252" dependenciesKind="dependent dependent dependent"/>
+      <Unknown index="21" dependencies="241 247 253" dependenciesKind="dependent dependent dependent"/>
+      <Unknown index="22" dependencies="242 248 254" dependenciesKind="dependent dependent dependent"/>
+      <Unknown index="23" dependencies="243 249 255" dependenciesKind="dependent dependent dependent"/>
+      <Unknown index="24" dependencies="244 250 256" dependenciesKind="dependent dependent dependent"/>
+      <Unknown index="25" dependencies="245 251 257" dependenciesKind="dependent dependent dependent"/>
+      <Unknown index="26" dependencies="240 246 252" dependenciesKind="dependent dependent dependent"/>
+      <Unknown index="27" dependencies="241 247 253" dependenciesKind="dependent dependent dependent"/>
+      <Unknown index="28" dependencies="242 248 254" dependenciesKind="dependent dependent dependent"/>
+      <Unknown index="29" dependencies="243 249 255" dependenciesKind="dependent dependent dependent"/>
+      <Unknown index="30" dependencies="244 250 256" dependenciesKind="dependent dependent dependent"/>
+      <Unknown index="31" dependencies="245 251 257" dependenciesKind="dependent dependent dependent"/>
+      <Unknown index="32" dependencies="8 240 246 252" dependenciesKind="dependent dependent dependent dependent"/>
+      <Unknown index="33" dependencies="9 241 247 253" dependenciesKind="dependent dependent dependent dependent"/>
+      <Unknown index="34" dependencies="10 242 248 254" dependenciesKind="dependent dependent dependent dependent"/>
+      <Unknown index="35" dependencies="11 243 249 255" dependenciesKind="dependent dependent dependent dependent"/>
+      <Unknown index="36" dependencies="12 244 250 256" dependenciesKind="dependent dependent dependent dependent"/>
+      <Unknown index="37" dependencies="13 245 251 257" dependenciesKind="dependent dependent dependent dependent"/>
     </Outputs>
     <InitialUnknowns>
       <Unknown index="2"/>
@@ -884,7 +887,7 @@
       <Unknown index="35"/>
       <Unknown index="36"/>
       <Unknown index="37"/>
-      <Unknown index="237"/>
+      <Unknown index="238"/>
     </InitialUnknowns>
   </ModelStructure>
 </fmiModelDescription>

@@ -39,6 +39,7 @@
 //! | 3001.., 3011.. | `trajectory.start[i]`, `trajectory.stop[i]` |
 //! | 3020, 3021, 3022 | `trajectory.override`, `trajectory.dwellBefore`, `trajectory.dwellAfter` |
 //! | 3030 | `control.bandwidth` |
+//! | 3031 | `control.prediction` (Boolean): the one-step prediction after each step, for Jacobi masters |
 //! | 3100 | calculated parameter `trajectory.duration` |
 //! | 4000.. | `reference.source` and the external reference inputs (`external`) |
 
@@ -77,6 +78,8 @@ const VR_OVERRIDE: u32 = 3020;
 const VR_DWELL_BEFORE: u32 = 3021;
 const VR_DWELL_AFTER: u32 = 3022;
 const VR_BANDWIDTH: u32 = 3030;
+/// Boolean parameter.
+const VR_PREDICTION: u32 = 3031;
 const VR_DURATION: u32 = 3100;
 
 /// The parameters as set.
@@ -90,6 +93,9 @@ struct Settings {
     dwell_before: f64,
     dwell_after: f64,
     bandwidth: f64,
+    /// `control.prediction`: after a step, the law on the state predicted for its end (a
+    /// Jacobi master's torque) or on the last measurement (all a sequential master needs).
+    prediction: bool,
     /// `reference.source`: the built-in trajectory or the external reference inputs.
     reference_source: i32,
     /// The robot's parameters as set: the controller's model of the robot.
@@ -107,6 +113,7 @@ impl Default for Settings {
             dwell_before: DEFAULT_DWELL_BEFORE,
             dwell_after: DEFAULT_DWELL_AFTER,
             bandwidth: DEFAULT_BANDWIDTH_HZ,
+            prediction: true,
             reference_source: SOURCE_TRAJECTORY,
             robot: RobotParams::default(),
         }
@@ -135,8 +142,8 @@ impl Settings {
             .and_then(|law| law.with_limits(params.drive_limits))
             .map_err(|e| e.to_string())?;
         // Between communication points it predicts with the same model, integrated at the
-        // robot's default solver step.
-        Ok(SampledController::new(Controller { trajectory, law }, Some(predictor)))
+        // robot's default solver step (unless told not to: the model is still checked).
+        Ok(SampledController::new(Controller { trajectory, law }, self.prediction.then_some(predictor)))
     }
 }
 
@@ -258,7 +265,8 @@ joint angles and speeds in, driving torque of each motor out. With reference.sou
     const VERSION: &'static str = env!("CARGO_PKG_VERSION");
     const GENERATION_TOOL: &'static str = concat!("fanuc_am100ib ", env!("CARGO_PKG_VERSION"), " (Rust)");
     // 5: reference.source, the external reference inputs and the time they were set at.
-    const STATE_FORMAT_VERSION: u32 = 5;
+    // 6: control.prediction.
+    const STATE_FORMAT_VERSION: u32 = 6;
     // No states and no events: `fmi2CompletedIntegratorStep` has nothing to do.
     const MODEL_EXCHANGE: Option<ModelExchangeInfo> =
         Some(ModelExchangeInfo { event_indicators: 0, completed_integrator_step_not_needed: true });
@@ -331,6 +339,14 @@ joint angles and speeds in, driving torque of each motor out. With reference.sou
             .start(d.bandwidth)
             .rule(|hz| if hz > 0.0 { Ok(()) } else { Err("must be > 0 Hz".into()) })
             .stored(place!(|m: Self| m.settings.bandwidth));
+        t.parameter("control.prediction", VR_PREDICTION)
+            .description("after each step, the torque for the robot's state predicted one step ahead with the controller's model \
+(true: what a Jacobi master, which steps both FMUs before exchanging, applies next) or for the last measurement (false: \
+a sequential master sets the next measurement before it reads the torque, so its results are the same to the bit, \
+without the prediction's cost; also right for a master that steps the robot first and gives the controller the robot's \
+outputs at the step's end)")
+            .start(d.prediction)
+            .stored(place!(|m: Self| m.settings.prediction));
         external::declare_source(&mut t);
         t.calculated_parameter("trajectory.duration", VR_DURATION)
             .unit(u::TIME)
@@ -361,7 +377,7 @@ joint angles and speeds in, driving torque of each motor out. With reference.sou
         t.output("drive[{i}].torque", VR_DRIVE_TORQUE)
             .axes(6)
             .unit(u::TORQUE)
-            .description_per_axis(|i| format!("driving torque for motor shaft {i} (the robot's drive[{i}].torque): inverse dynamics at the reference (rotor inertia included) through the gear, plus the friction model at the reference speed, plus PD feedback on the measured angles and speeds when they are set, after a step on the state predicted for the step's end (for a Jacobi master); within the drive's peak torque drive[{i}].peakTorque"))
+            .description_per_axis(|i| format!("driving torque for motor shaft {i} (the robot's drive[{i}].torque): inverse dynamics at the reference (rotor inertia included) through the gear, plus the friction model at the reference speed, plus PD feedback on the measured angles and speeds when they are set, after a step on the state predicted for the step's end (for a Jacobi master; control.prediction); within the drive's peak torque drive[{i}].peakTorque"))
             .depends_on(inputs)
             .computed_axis(|m: &Self, i| m.outputs.torque[i]);
         t.output("reference[{i}].angle", VR_REFERENCE_ANGLE)
@@ -532,6 +548,40 @@ mod tests {
         m.values_changed();
         assert!(t.get::<f64>(&m, VR_DURATION, Before).unwrap().is_nan());
         assert!(m.exit_initialization().unwrap_err().0.contains("stop angle of joint 5"));
+    }
+
+    /// Without the prediction a sequential master's torques (the inputs set before the
+    /// torque is read) are the same to the bit; only the torque after a step, before new
+    /// inputs, differs (the law on the last measurement instead of the predicted state).
+    #[test]
+    fn without_the_prediction_a_sequential_master_gets_the_same_torques() {
+        let t = ControllerFmu::table();
+        let run = |prediction: bool| {
+            let mut m = ControllerFmu::new();
+            t.set(&mut m, VR_PREDICTION, prediction, Before).unwrap();
+            m.values_changed();
+            m.set_start_time(0.0);
+            m.exit_initialization().unwrap();
+            let (mut measured, mut after_step) = (Vec::new(), Vec::new());
+            for k in 0..300 {
+                let time = k as f64 * 1e-3;
+                // A measurement a little off the reference, so that the feedback acts.
+                let reference = m.controller.as_ref().unwrap().controller().trajectory.sample(time);
+                for i in 0..6 {
+                    t.set(&mut m, VR_JOINT_ANGLE + 1 + i as u32, reference.0[i] + 1e-3, Before).unwrap();
+                    t.set(&mut m, VR_JOINT_SPEED + 1 + i as u32, reference.1[i], Before).unwrap();
+                }
+                m.values_changed();
+                measured.push(m.outputs.torque);
+                m.do_step(time, 1e-3);
+                after_step.push(m.outputs.torque);
+            }
+            (measured, after_step)
+        };
+        let (with, with_after) = run(true);
+        let (without, without_after) = run(false);
+        assert_eq!(with, without);
+        assert_ne!(with_after, without_after);
     }
 
     #[test]

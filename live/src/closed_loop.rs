@@ -3,7 +3,11 @@
 //! the robot's outputs `y_k` and the pendant's reference `r_k`, its torque goes to the robot,
 //! both step to `t_k + h`, the robot's outputs are read, the pendant moves its reference on.
 //!
-//! The controller runs with `reference.source = 1` (the external reference); both FMUs get
+//! The controller runs with `reference.source = 1` (the external reference) and
+//! `control.prediction = false`: a sequential master sets the next measurement before it reads
+//! the torque, so the prediction after each step (for Jacobi masters) would be computed and
+//! thrown away; without it the torques are the same to the bit. Its inputs (reference and
+//! measurement) go in one `fmi2SetReal`, which computes the torque once. Both FMUs get
 //! the same payload (one parameter set for the robot and the controller's model of it) and
 //! the robot starts at rest at the pendant's reference (`joint[i].initialAngle`).
 //! [`ClosedLoop::step`] allocates nothing: the value references and buffers are fixed arrays.
@@ -57,10 +61,10 @@ struct RobotVrs {
 }
 
 struct ControllerVrs {
-    angle: [u32; 6],
-    speed: [u32; 6],
+    /// Every input in one call: `reference[i].external.angle`, `.speed`, `.acceleration`,
+    /// then `joint[i].angle`, `joint[i].speed`.
+    inputs: [u32; 30],
     torque: [u32; 6],
-    external: [u32; 18],
 }
 
 /// The robot and the controller FMUs in closed loop, and the pendant.
@@ -74,7 +78,8 @@ pub struct ClosedLoop {
     pub payload: Payload,
     /// The peak torque of each drive (N.m), as the robot FMU declares it.
     pub peak_torque: [f64; 6],
-    buf: [f64; 18],
+    /// The controller's inputs as set, in the order of `ControllerVrs::inputs`.
+    inputs: [f64; 30],
 }
 
 fn cat<const N: usize>(parts: &[[u32; 6]]) -> [u32; N] {
@@ -110,14 +115,14 @@ impl ClosedLoop {
                 .unwrap(),
         };
         let cv = ControllerVrs {
-            angle: controller.axes("joint[{i}].angle")?,
-            speed: controller.axes("joint[{i}].speed")?,
-            torque: controller.axes("drive[{i}].torque")?,
-            external: cat(&[
+            inputs: cat(&[
                 controller.axes("reference[{i}].external.angle")?,
                 controller.axes("reference[{i}].external.speed")?,
                 controller.axes("reference[{i}].external.acceleration")?,
+                controller.axes("joint[{i}].angle")?,
+                controller.axes("joint[{i}].speed")?,
             ]),
+            torque: controller.axes("drive[{i}].torque")?,
         };
         let mut r = Instance::new(robot, "robot")?;
         let mut c = Instance::new(controller, "controller")?;
@@ -130,6 +135,7 @@ impl ClosedLoop {
             inst.set_real(&vrs, &payload_values)?;
         }
         c.set_integer(&[controller.vr("reference.source")?], &[1])?;
+        c.set_boolean(&[controller.vr("control.prediction")?], &[false])?;
         let initial = robot.axes("joint[{i}].initialAngle")?;
         if let Some(q) = q {
             r.set_real(&initial, q.as_slice())?;
@@ -149,7 +155,7 @@ impl ClosedLoop {
         let q = Vec6::from(q0);
         let mut external = [0.0; 18];
         external[..6].copy_from_slice(q.as_slice());
-        c.set_real(&cv.external, &external)?;
+        c.set_real(&cv.inputs[..18], &external)?;
         c.enter_initialization(start)?;
         r.exit_initialization()?;
         c.exit_initialization()?;
@@ -162,7 +168,7 @@ impl ClosedLoop {
             sample: Sample::default(),
             payload,
             peak_torque,
-            buf: [0.0; 18],
+            inputs: [0.0; 30],
         };
         lp.sample.t = start;
         lp.read_robot()?;
@@ -189,12 +195,11 @@ impl ClosedLoop {
         self.jog.watchdog(wall);
         // The controller: measurement y_k and reference r_k at t_k, its torque u_k.
         let (q, v, a) = self.jog.reference();
-        self.buf[..6].copy_from_slice(q.as_slice());
-        self.buf[6..12].copy_from_slice(v.as_slice());
-        self.buf[12..].copy_from_slice(a.as_slice());
-        self.controller.set_real(&self.cv.external, &self.buf)?;
-        self.controller.set_real(&self.cv.angle, &self.sample.q)?;
-        self.controller.set_real(&self.cv.speed, &self.sample.qd)?;
+        for (k, part) in [q.as_slice(), v.as_slice(), a.as_slice(), &self.sample.q, &self.sample.qd].iter().enumerate()
+        {
+            self.inputs[6 * k..6 * k + 6].copy_from_slice(part);
+        }
+        self.controller.set_real(&self.cv.inputs, &self.inputs)?;
         self.controller.get_real(&self.cv.torque, &mut self.sample.drive_torque)?;
         // The robot under u_k over the step; both step.
         self.robot.set_real(&self.rv.drive_torque, &self.sample.drive_torque)?;

@@ -33,6 +33,8 @@ type SetReal = unsafe extern "C" fn(fmi2Component, *const fmi2ValueReference, us
 type GetReal = unsafe extern "C" fn(fmi2Component, *const fmi2ValueReference, usize, *mut fmi2Real) -> fmi2Status;
 type SetInteger =
     unsafe extern "C" fn(fmi2Component, *const fmi2ValueReference, usize, *const fmi2Integer) -> fmi2Status;
+type SetBoolean =
+    unsafe extern "C" fn(fmi2Component, *const fmi2ValueReference, usize, *const fmi2Boolean) -> fmi2Status;
 type DoStep = unsafe extern "C" fn(fmi2Component, fmi2Real, fmi2Real, fmi2Boolean) -> fmi2Status;
 
 /// An FMU unpacked: its model identifier, GUID, variables and library.
@@ -154,6 +156,7 @@ pub struct Instance {
     set_real: SetReal,
     get_real: GetReal,
     set_integer: SetInteger,
+    set_boolean: SetBoolean,
     do_step: DoStep,
     /// Past fmi2EnterInitializationMode (fmi2Terminate is for then only).
     entered: bool,
@@ -227,6 +230,7 @@ impl Instance {
             set_real: sym!("fmi2SetReal", SetReal),
             get_real: sym!("fmi2GetReal", GetReal),
             set_integer: sym!("fmi2SetInteger", SetInteger),
+            set_boolean: sym!("fmi2SetBoolean", SetBoolean),
             do_step: sym!("fmi2DoStep", DoStep),
             entered: false,
             _callbacks: callbacks,
@@ -269,6 +273,12 @@ impl Instance {
     pub fn set_integer(&self, vr: &[u32], v: &[i32]) -> Result<(), String> {
         assert_eq!(vr.len(), v.len());
         status(&self.name, "fmi2SetInteger", unsafe { (self.set_integer)(self.c, vr.as_ptr(), vr.len(), v.as_ptr()) })
+    }
+
+    pub fn set_boolean(&self, vr: &[u32], v: &[bool]) -> Result<(), String> {
+        assert_eq!(vr.len(), v.len());
+        let v: Vec<fmi2Boolean> = v.iter().map(|&b| if b { fmi2True } else { fmi2False }).collect();
+        status(&self.name, "fmi2SetBoolean", unsafe { (self.set_boolean)(self.c, vr.as_ptr(), vr.len(), v.as_ptr()) })
     }
 
     /// `fmi2DoStep(t, h)`; on failure a static message (no allocation on the loop's path

@@ -50,6 +50,17 @@ pub struct Sample {
     pub reference: [f64; 6],
 }
 
+/// One communication step as the master did it (a row of a recording,
+/// [`crate::recording`]): at `sample.t` the robot's outputs `sample` (read after the previous
+/// step or after initialization), the inputs set on the controller then (`external`: the
+/// reference angles, speeds and accelerations; the measurement is `sample.q`, `sample.qd`)
+/// and its torque `sample.drive_torque`, set on the robot for the step from `sample.t`.
+#[derive(Debug, Clone, Copy, PartialEq, Default)]
+pub struct Row {
+    pub sample: Sample,
+    pub external: [f64; 18],
+}
+
 struct RobotVrs {
     angle: [u32; 6],
     speed: [u32; 6],
@@ -80,6 +91,12 @@ pub struct ClosedLoop {
     pub peak_torque: [f64; 6],
     /// The controller's inputs as set, in the order of `ControllerVrs::inputs`.
     inputs: [f64; 30],
+    /// The last step as done (its start).
+    pub row: Row,
+    /// The robot's start pose (`joint[i].initialAngle`, controller angles) and the start time
+    /// these instances were initialized at.
+    pub start_angle: [f64; 6],
+    pub start_time: f64,
 }
 
 fn cat<const N: usize>(parts: &[[u32; 6]]) -> [u32; N] {
@@ -169,10 +186,41 @@ impl ClosedLoop {
             payload,
             peak_torque,
             inputs: [0.0; 30],
+            row: Row::default(),
+            start_angle: q0,
+            start_time: start,
         };
         lp.sample.t = start;
         lp.read_robot()?;
         Ok(lp)
+    }
+
+    /// Every value [`ClosedLoop::new`] set on the two FMUs before initializing them, by FMU
+    /// and variable name, and the start time (for a recording: enough to make the same
+    /// instances again). The robot's start pose is given even when it was its default.
+    pub fn start_values(&self) -> serde_json::Value {
+        let p = &self.payload;
+        let payload = [
+            ("payload.mass", p.mass),
+            ("payload.com.x", p.com[0]),
+            ("payload.com.y", p.com[1]),
+            ("payload.com.z", p.com[2]),
+        ];
+        let mut robot = serde_json::Map::new();
+        let mut controller = serde_json::Map::new();
+        for (name, v) in payload {
+            robot.insert(name.into(), v.into());
+            controller.insert(name.into(), v.into());
+        }
+        controller.insert("reference.source".into(), 1.into());
+        controller.insert("control.prediction".into(), false.into());
+        for i in 0..6 {
+            robot.insert(format!("joint[{}].initialAngle", i + 1), self.start_angle[i].into());
+            controller.insert(format!("reference[{}].external.angle", i + 1), self.start_angle[i].into());
+            controller.insert(format!("reference[{}].external.speed", i + 1), 0.0.into());
+            controller.insert(format!("reference[{}].external.acceleration", i + 1), 0.0.into());
+        }
+        serde_json::json!({"time": self.start_time, "robot": robot, "controller": controller})
     }
 
     fn read_robot(&mut self) -> Result<(), String> {
@@ -201,6 +249,8 @@ impl ClosedLoop {
         }
         self.controller.set_real(&self.cv.inputs, &self.inputs)?;
         self.controller.get_real(&self.cv.torque, &mut self.sample.drive_torque)?;
+        self.row.sample = self.sample;
+        self.row.external.copy_from_slice(&self.inputs[..18]);
         // The robot under u_k over the step; both step.
         self.robot.set_real(&self.rv.drive_torque, &self.sample.drive_torque)?;
         self.robot.do_step(t, STEP)?;

@@ -40,6 +40,8 @@ type DoStep = unsafe extern "C" fn(fmi2Component, fmi2Real, fmi2Real, fmi2Boolea
 /// An FMU unpacked: its model identifier, GUID, variables and library.
 #[derive(Debug, Clone)]
 pub struct Unpacked {
+    /// The `.fmu` file it came from.
+    pub fmu: PathBuf,
     pub dir: PathBuf,
     pub model_identifier: String,
     pub guid: String,
@@ -60,7 +62,7 @@ impl Unpacked {
             .and_then(|mut f| f.read_to_string(&mut xml))
             .map_err(|e| format!("{}: no modelDescription.xml: {e}", fmu.display()))?;
         let (model_identifier, guid, variables) = read_model_description(&xml)?;
-        Ok(Unpacked { dir: into.to_path_buf(), model_identifier, guid, variables })
+        Ok(Unpacked { fmu: fmu.to_path_buf(), dir: into.to_path_buf(), model_identifier, guid, variables })
     }
 
     /// The value reference of variable `name`.

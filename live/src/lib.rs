@@ -2,12 +2,13 @@
 //! of the shipped robot and controller FMUs ([`fmi`]), the closed loop at the controller's
 //! 1 ms step ([`closed_loop`]) paced to the wall clock ([`pacing`]) on its own thread
 //! ([`runner`]), the pendant's motion logic ([`jog`]), and the page's server and protocol
-//! ([`server`], [`protocol`]).
+//! ([`server`], [`protocol`]), and the recording of a session ([`recording`]).
 pub mod cartesian;
 pub mod closed_loop;
 pub mod fmi;
 pub mod jog;
 pub mod pacing;
 pub mod protocol;
+pub mod recording;
 pub mod runner;
 pub mod server;

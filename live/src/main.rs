@@ -1,14 +1,14 @@
 //! `live`: the real-time runner and teach pendant (run it with `build/live`; docs/live.md).
 //!
 //! ```text
-//! live [--port N] [--listen ADDRESS] [--speed X|max] [--no-spin] [--robot FMU] [--controller FMU]
+//! live [--port N] [--listen ADDRESS] [--speed X|max] [--no-spin] [--record PATH] [--robot FMU] [--controller FMU]
 //! live --bench SECONDS [--speed X] [--no-spin]      paced run, no server: the runner's figures (JSON)
-//! live --batch N [--csv PATH]                       experiment N as fast as possible (JSON figures)
+//! live --batch N [--csv PATH] [--record PATH]       experiment N as fast as possible (JSON figures)
 //! ```
 
 use std::net::TcpListener;
 use std::path::PathBuf;
-use std::sync::atomic::Ordering;
+use std::sync::atomic::{AtomicBool, Ordering};
 use std::sync::mpsc::sync_channel;
 use std::time::Instant;
 
@@ -24,9 +24,9 @@ use live::server::{serve, Site};
 const DEFAULT_PORT: u16 = 8765;
 
 const USAGE: &str =
-    "usage: live [--port N] [--listen ADDRESS] [--speed X|max] [--no-spin] [--no-fifo] [--robot FMU] [--controller FMU]
+    "usage: live [--port N] [--listen ADDRESS] [--speed X|max] [--no-spin] [--no-fifo] [--record PATH] [--robot FMU] [--controller FMU]
        live --bench SECONDS [--speed X] [--no-spin]
-       live --batch EXPERIMENT [--csv PATH]
+       live --batch EXPERIMENT [--csv PATH] [--record PATH]
   --port N          port (default 8765), on 127.0.0.1 unless --listen
   --listen ADDRESS  listen on ADDRESS instead of 127.0.0.1 (e.g. 0.0.0.0: anyone on the network can drive the robot)
   --speed X|max     0.1..1 of real time (default 1), or max: as fast as possible
@@ -34,6 +34,8 @@ const USAGE: &str =
   --no-fifo         keep the loop thread at normal priority (by default it asks for SCHED_FIFO, granted to root)
   --bench SECONDS   run the loop paced for SECONDS without a server, print the runner's figures as JSON
   --batch N         run experiment N (1..11) as fast as possible, print its figures as JSON, --csv writes the outputs
+  --record PATH     record the session (every step's inputs and outputs, every command) into PATH, a CSV that
+                    examples/python/live_replay.py replays through FMPy and examples/python/replay.py shows in 3D
   --robot, --controller  the FMUs (default target/fmu/FanucAM100iB.fmu, target/fmu/FanucAM100iBController.fmu)";
 
 struct Options {
@@ -47,6 +49,7 @@ struct Options {
     bench: Option<f64>,
     batch: Option<usize>,
     csv: Option<PathBuf>,
+    record: Option<PathBuf>,
 }
 
 fn root() -> PathBuf {
@@ -65,6 +68,7 @@ fn options() -> Result<Options, String> {
         bench: None,
         batch: None,
         csv: None,
+        record: None,
     };
     let mut args = std::env::args().skip(1);
     while let Some(a) = args.next() {
@@ -103,6 +107,7 @@ fn options() -> Result<Options, String> {
                 );
             }
             "--csv" => o.csv = Some(value("--csv")?.into()),
+            "--record" => o.record = Some(value("--record")?.into()),
             "--help" | "-h" => {
                 println!("{USAGE}");
                 std::process::exit(0);
@@ -111,6 +116,13 @@ fn options() -> Result<Options, String> {
         }
     }
     Ok(o)
+}
+
+/// Set by SIGINT or SIGTERM: the runner ends as it would on a quit (the recording complete).
+static SIGNALLED: AtomicBool = AtomicBool::new(false);
+
+extern "C" fn on_signal(_: libc::c_int) {
+    SIGNALLED.store(true, Ordering::Relaxed);
 }
 
 fn main() {
@@ -126,16 +138,32 @@ fn run() -> Result<(), String> {
     let robot = Unpacked::open(&o.robot, &unpacked.join("robot"))?;
     let controller = Unpacked::open(&o.controller, &unpacked.join("controller"))?;
     if let Some(no) = o.batch {
-        return batch(robot, controller, no, o.csv);
+        return batch(robot, controller, no, o.csv, o.record);
     }
     let urdf = std::fs::read_to_string(robot.dir.join("resources/FanucAM100iB.urdf"))
         .map_err(|e| format!("the robot FMU's URDF: {e}"))?;
     let mut runner = Runner::new(robot, controller, None, o.speed, o.spin)?;
+    if let Some(path) = &o.record {
+        runner.record_to(path)?;
+    }
     let shared = runner.shared();
+    // Ctrl-C or a SIGTERM ends the loop and the server as a quit does.
+    for signal in [libc::SIGINT, libc::SIGTERM] {
+        unsafe { libc::signal(signal, on_signal as extern "C" fn(libc::c_int) as libc::sighandler_t) };
+    }
+    let watched = shared.clone();
+    std::thread::spawn(move || loop {
+        if SIGNALLED.load(Ordering::Relaxed) {
+            watched.quit.store(true, Ordering::Relaxed);
+            return;
+        }
+        std::thread::sleep(std::time::Duration::from_millis(20));
+    });
     let (tx, rx) = sync_channel::<Command>(64);
     if let Some(seconds) = o.bench {
         runner.fifo = o.fifo && realtime_priority();
         let s = runner.run(&rx, &shared, Some(seconds))?;
+        report_recording(&mut runner)?;
         println!(
             "{}",
             serde_json::json!({"seconds": seconds, "spin": o.spin, "fifo": runner.fifo, "rtf": s.rtf, "steps": s.steps,
@@ -157,31 +185,49 @@ fn run() -> Result<(), String> {
             runner.fifo = fifo && realtime_priority();
             let r = runner.run(&rx, &loop_shared, None);
             loop_shared.quit.store(true, Ordering::Relaxed);
-            r
+            r.and_then(|_| report_recording(&mut runner))
         })
         .map_err(|e| e.to_string())?;
     serve(listener, shared, tx, site);
     looping.join().map_err(|_| "the real-time loop panicked".to_string())?.map(|_| ())
 }
 
+/// Ends the recording, if any, saying where it is.
+fn report_recording(runner: &mut Runner) -> Result<(), String> {
+    if let Some((rows, stalls)) = runner.finish_recording()? {
+        eprintln!("live: recorded {rows} steps ({stalls} waits for the writer)");
+    }
+    Ok(())
+}
+
 /// Experiment `no` as fast as possible from its start pose: the closed loop through the C API,
 /// every output recorded in memory (reserved before), optionally written as CSV.
-fn batch(robot: Unpacked, controller: Unpacked, no: usize, csv: Option<PathBuf>) -> Result<(), String> {
+fn batch(
+    robot: Unpacked,
+    controller: Unpacked,
+    no: usize,
+    csv: Option<PathBuf>,
+    record: Option<PathBuf>,
+) -> Result<(), String> {
     let (start, _) = am100ib::control::experiment(no).map_err(|e| e.to_string())?;
     let mut runner = Runner::new(robot, controller, Some(start), Speed::AsFastAsPossible, false)?;
-    runner.lp.jog.set_override(1.0);
+    if let Some(path) = &record {
+        runner.record_to(path)?;
+    }
+    runner.command(Command::Override(100.0))?;
     let t0 = Instant::now();
-    runner.lp.jog.run_experiment(0.0, no)?;
+    runner.command(Command::Experiment(no))?;
     let mut rows = Vec::with_capacity(20_000);
     rows.push(runner.lp.sample);
     while runner.lp.jog.activity != Activity::Idle {
-        // Hold to run: the batch holds the key.
+        // Hold to run: the batch holds the key (the pendant's clock is the simulation time).
         let t = runner.lp.sample.t;
         runner.lp.jog.heartbeat(t);
-        runner.lp.step(t)?;
+        runner.step()?;
         rows.push(runner.lp.sample);
     }
     let wall = t0.elapsed().as_secs_f64();
+    report_recording(&mut runner)?;
     let simulated = rows.last().unwrap().t;
     if let Some(path) = csv {
         let mut text = String::from("time");

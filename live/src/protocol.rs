@@ -157,6 +157,29 @@ pub fn parse(text: &str) -> Result<(Command, Option<Value>), Refusal> {
     Ok((command, id))
 }
 
+/// The message that carries `c` (what [`parse`] reads back as `c`); `disconnected`, which no
+/// client sends, is the operator's connection closing.
+pub fn message(c: &Command) -> Value {
+    let kind = c.kind();
+    match *c {
+        Command::Jog { frame, axis, dir } => {
+            let frame = match frame {
+                Frame::Joint => "joint",
+                Frame::World => "world",
+                Frame::Tool => "tool",
+            };
+            json!({"type": kind, "frame": frame, "axis": axis, "dir": dir as i64})
+        }
+        Command::Stop | Command::Disconnected | Command::Heartbeat => json!({"type": kind}),
+        Command::Override(percent) => json!({"type": kind, "percent": percent}),
+        Command::Record(index) | Command::MoveTo(index) => json!({"type": kind, "index": index}),
+        Command::Experiment(number) => json!({"type": kind, "number": number}),
+        Command::Payload(p) => json!({"type": kind, "mass": p.mass, "com": p.com}),
+        Command::Speed(Speed::AsFastAsPossible) => json!({"type": kind, "factor": "max"}),
+        Command::Speed(Speed::RealTime(factor)) => json!({"type": kind, "factor": factor}),
+    }
+}
+
 pub fn ack(of: &str, id: Option<Value>) -> String {
     json!({"type": "ack", "of": of, "id": id}).to_string()
 }
@@ -178,6 +201,27 @@ mod tests {
         assert_eq!(parse(r#"{"type":"speed","factor":"max"}"#).unwrap().0, Command::Speed(Speed::AsFastAsPossible));
         let p = parse(r#"{"type":"payload","mass":6,"com":[0,0,0.1]}"#).unwrap().0;
         assert_eq!(p, Command::Payload(Payload { mass: 6.0, com: [0.0, 0.0, 0.1] }));
+    }
+
+    #[test]
+    fn every_command_is_read_back_from_its_message() {
+        let commands = [
+            Command::Jog { frame: Frame::Tool, axis: 3, dir: -1.0 },
+            Command::Jog { frame: Frame::World, axis: 6, dir: 1.0 },
+            Command::Stop,
+            Command::Heartbeat,
+            Command::Override(12.5),
+            Command::Record(10),
+            Command::MoveTo(1),
+            Command::Experiment(11),
+            Command::Payload(Payload { mass: 6.0, com: [0.0, -0.1, 0.125] }),
+            Command::Speed(Speed::RealTime(0.5)),
+            Command::Speed(Speed::AsFastAsPossible),
+        ];
+        for c in commands {
+            assert_eq!(parse(&message(&c).to_string()).unwrap().0, c);
+        }
+        assert_eq!(message(&Command::Disconnected), json!({"type": "disconnected"}));
     }
 
     #[test]

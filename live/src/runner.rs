@@ -13,6 +13,7 @@ use crate::fmi::Unpacked;
 use crate::jog::{Activity, Stop};
 use crate::pacing::{Figures, Pacer, Speed};
 use crate::protocol::{Command, Frame, MAX_POSITIONS};
+use crate::recording::{Entry, Recorder, Source};
 use am100ib::robot::Vec6;
 
 /// Something the last command could not do, shown on the pendant.
@@ -89,6 +90,8 @@ pub struct Published {
     /// Wall-clock times (s, the loop's clock) of the last command and of the last stop's start.
     pub last_command: f64,
     pub stop_began: f64,
+    /// The session is being recorded (`live --record`).
+    pub recording: bool,
 }
 
 /// Shared between the loop and the server.
@@ -107,6 +110,7 @@ pub struct Runner {
     notice: Option<Notice>,
     /// The loop thread runs under SCHED_FIFO ([`realtime_priority`]).
     pub fifo: bool,
+    recorder: Option<Recorder>,
 }
 
 /// Raises the calling thread to `SCHED_FIFO` (priority 50) when allowed (root, or
@@ -142,6 +146,7 @@ impl Runner {
             positions: [None; MAX_POSITIONS],
             notice: None,
             fifo: false,
+            recorder: None,
         })
     }
 
@@ -171,6 +176,29 @@ impl Runner {
             fifo: self.fifo,
             last_command: self.lp.jog.last_command(),
             stop_began: self.lp.jog.stop_began,
+            recording: self.recorder.is_some(),
+        }
+    }
+
+    /// Records the session from now on into `path` (recording.rs): call it before the first
+    /// step, so that the recording starts with the instances as made.
+    pub fn record_to(&mut self, path: &std::path::Path) -> Result<(), String> {
+        let source = Source {
+            robot: (&self.robot.fmu, &self.robot.guid),
+            controller: (&self.controller.fmu, &self.controller.guid),
+        };
+        let mut r = Recorder::create(path, source)?;
+        r.record(Entry::Instantiated(self.lp.start_values()));
+        self.recorder = Some(r);
+        Ok(())
+    }
+
+    /// Ends the recording (if any): the rows written and the steps the loop waited for the
+    /// writer.
+    pub fn finish_recording(&mut self) -> Result<Option<(u64, u64)>, String> {
+        match self.recorder.take() {
+            None => Ok(None),
+            Some(mut r) => Ok(Some((r.finish()?, r.stalls))),
         }
     }
 
@@ -183,8 +211,27 @@ impl Runner {
         }
     }
 
+    /// Records (when recording) and applies one command at the loop's current step.
+    pub fn command(&mut self, c: Command) -> Result<(), String> {
+        let wall = self.wall();
+        if let Some(r) = &mut self.recorder {
+            r.record(Entry::Command { wall, command: c });
+        }
+        self.apply(c)
+    }
+
+    /// One step of the closed loop at the pendant's clock, recorded when recording.
+    pub fn step(&mut self) -> Result<(), String> {
+        let wall = self.wall();
+        self.lp.step(wall)?;
+        if let Some(r) = &mut self.recorder {
+            r.record(Entry::Step(self.lp.row));
+        }
+        Ok(())
+    }
+
     /// Applies one command at the loop's current step.
-    pub fn apply(&mut self, c: Command) -> Result<(), String> {
+    fn apply(&mut self, c: Command) -> Result<(), String> {
         let wall = self.wall();
         let t = self.lp.sample.t;
         let jog = &mut self.lp.jog;
@@ -233,6 +280,9 @@ impl Runner {
         let mut lp = ClosedLoop::new(&self.robot, &self.controller, Some(q), p, t)?;
         lp.jog = old;
         self.lp = lp;
+        if let Some(r) = &mut self.recorder {
+            r.record(Entry::Instantiated(self.lp.start_values()));
+        }
         self.notice = Some(Notice::PayloadSet(p));
         Ok(())
     }
@@ -264,10 +314,9 @@ impl Runner {
             first.get_or_insert(start);
             latest = start;
             while let Ok(c) = rx.try_recv() {
-                self.apply(c)?;
+                self.command(c)?;
             }
-            let wall = self.wall();
-            if let Err(e) = self.lp.step(wall) {
+            if let Err(e) = self.step() {
                 if let Ok(mut p) = shared.published.lock() {
                     p.failed = true;
                 }

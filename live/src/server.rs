@@ -357,6 +357,7 @@ pub fn state_json(p: &Published) -> String {
                    "overruns": f.overruns, "resyncs": f.resyncs, "steps": f.steps, "cpuShare": f.cpu_share,
                    "fifo": p.fifo},
         "failed": p.failed,
+        "recording": p.recording,
         "lastCommand": finite(p.last_command),
         "stopBegan": finite(p.stop_began),
     })

@@ -1,7 +1,7 @@
 //! The real-time loop allocates nothing per step: [`Runner::run`] through the shipped FMUs'
 //! C API (commands drained, the closed loop stepped, the pendant's reference moved, the
-//! figures and the snapshot published) while jogging, counted by a global allocator of this
-//! test binary on the loop's thread. The FMUs' own libraries allocate with their own
+//! figures and the snapshot published, and each step handed to a recording's writer) while
+//! jogging, counted by a global allocator of this test binary on the loop's thread. The FMUs' own libraries allocate with their own
 //! allocator, which this does not see: their steps are checked in-process by the root
 //! package's tests/no_alloc_step.rs.
 
@@ -14,10 +14,15 @@ use counting_alloc::allocations_in;
 use live::protocol::{Command, Frame};
 use support::Bench;
 
-#[test]
-#[ignore = "needs build/fmu: run by build/test"]
-fn the_loop_allocates_nothing_per_step() {
-    let mut b = Bench::new("no_alloc", None);
+/// Jogs 2000 steps, recording them when `record`: no allocation on the loop's thread.
+fn jog_counting_allocations(record: bool) {
+    let name = if record { "no_alloc_recording" } else { "no_alloc" };
+    let mut b = Bench::new(name, None);
+    if record {
+        b.runner
+            .record_to(&std::path::PathBuf::from(env!("CARGO_TARGET_TMPDIR")).join(name).join("session.csv"))
+            .unwrap();
+    }
     // Warm up (first publication, first quantiles), then count 2000 steps of jogging.
     b.run(Some(Command::Override(20.0)), 0.1);
     let jog = Command::Jog { frame: Frame::Joint, axis: 2, dir: 1.0 };
@@ -30,4 +35,16 @@ fn the_loop_allocates_nothing_per_step() {
     assert!(summary.steps >= 2000, "{} steps", summary.steps);
     assert!(b.runner.lp.jog.q[1] > 0.0, "it jogged");
     assert_eq!(n, 0, "allocations in {} steps of the real-time loop", summary.steps);
+}
+
+#[test]
+#[ignore = "needs build/fmu: run by build/test"]
+fn the_loop_allocates_nothing_per_step() {
+    jog_counting_allocations(false);
+}
+
+#[test]
+#[ignore = "needs build/fmu: run by build/test"]
+fn recording_allocates_nothing_per_step() {
+    jog_counting_allocations(true);
 }

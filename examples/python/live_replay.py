@@ -23,6 +23,7 @@ import json
 import pathlib
 import shutil
 import sys
+import time
 
 import numpy as np
 from fmpy import extract, read_model_description
@@ -156,10 +157,11 @@ def first_difference(row, names_, replayed):
     return None
 
 
-def replay(path, robot_fmu=None, controller_fmu=None):
-    """Replays the recording at `path`; returns {"steps", "instantiations", "commands"} when
-    every recorded output was reproduced to the bit, raises RecordingError at the first
-    difference (or a file that is not a recording)."""
+def replay(path, robot_fmu=None, controller_fmu=None, check=True):
+    """Replays the recording at `path`; returns {"steps", "instantiations", "commands",
+    "seconds"} (its wall time, the instantiations in it) when every recorded output was reproduced to the
+    bit, raises RecordingError at the first difference (or a file that is not a recording).
+    `check=False` only replays (examples/python/live_bench.py times FMPy's loop so)."""
     head, events = read(path)
     step = float(head["step"])
     robot_fmu = pathlib.Path(robot_fmu or head["robot"]["fmu"])
@@ -169,7 +171,8 @@ def replay(path, robot_fmu=None, controller_fmu=None):
             raise RecordingError(f"the {role} FMU {p} does not exist: give it with --{role} (build/fmu builds it)")
     robot = Fmu(robot_fmu, "robot", head["robot"]["guid"])
     controller = Fmu(controller_fmu, "controller", head["controller"]["guid"])
-    counts = {"steps": 0, "instantiations": 0, "commands": 0}
+    counts = {"steps": 0, "instantiations": 0, "commands": 0, "seconds": 0.0}
+    started = time.perf_counter()
     try:
         out_vrs, in_vrs, torque_vrs = robot.vrs(ROBOT_OUTPUTS), controller.vrs(CONTROLLER_INPUTS), controller.vrs(TORQUES)
         robot_torque_vrs = robot.vrs(TORQUES)
@@ -188,12 +191,12 @@ def replay(path, robot_fmu=None, controller_fmu=None):
                 continue
             t = e["time"]
             where = f"{path}: step {int(e['step'])} (t = {t!r} s)"
-            diff = first_difference(e, ROBOT_OUTPUTS, outputs)
+            diff = check and first_difference(e, ROBOT_OUTPUTS, outputs)
             if diff:
                 raise RecordingError(f"{where}: {diff[0]} recorded {diff[1]!r}, replayed {diff[2]!r}")
             controller.slave.setReal(in_vrs, [e[n] for n in EXTERNAL] + outputs[:12])
             torque = controller.slave.getReal(torque_vrs)
-            diff = first_difference(e, TORQUES, torque)
+            diff = check and first_difference(e, TORQUES, torque)
             if diff:
                 raise RecordingError(f"{where}: {diff[0]} recorded {diff[1]!r}, replayed {diff[2]!r}")
             robot.slave.setReal(robot_torque_vrs, torque)
@@ -201,6 +204,7 @@ def replay(path, robot_fmu=None, controller_fmu=None):
             controller.slave.doStep(currentCommunicationPoint=t, communicationStepSize=step)
             outputs = robot.slave.getReal(out_vrs)
             counts["steps"] += 1
+        counts["seconds"] = time.perf_counter() - started
     finally:
         robot.close()
         controller.close()
@@ -215,6 +219,10 @@ def main(argv=None):
     a = p.parse_args(argv)
     if not pathlib.Path(a.recording).is_file():
         p.error(f"{a.recording} does not exist (build/live --record PATH records a session)")
+    try:
+        read(a.recording)
+    except RecordingError as e:
+        p.error(str(e))
     try:
         n = replay(a.recording, a.robot, a.controller)
     except RecordingError as e:

@@ -3,7 +3,7 @@
 //! ```text
 //! live [--port N] [--listen ADDRESS] [--speed X|max] [--no-spin] [--record PATH] [--robot FMU] [--controller FMU]
 //! live --bench SECONDS [--speed X] [--no-spin]      paced run, no server: the runner's figures (JSON)
-//! live --batch N [--csv PATH] [--record PATH]       experiment N as fast as possible (JSON figures)
+//! live --batch N [--repeat R] [--csv PATH] [--record PATH]   experiment N as fast as possible (JSON figures)
 //! ```
 
 use std::net::TcpListener;
@@ -26,7 +26,7 @@ const DEFAULT_PORT: u16 = 8765;
 const USAGE: &str =
     "usage: live [--port N] [--listen ADDRESS] [--speed X|max] [--no-spin] [--no-fifo] [--record PATH] [--robot FMU] [--controller FMU]
        live --bench SECONDS [--speed X] [--no-spin]
-       live --batch EXPERIMENT [--csv PATH] [--record PATH]
+       live --batch EXPERIMENT [--repeat R] [--csv PATH] [--record PATH]
   --port N          port (default 8765), on 127.0.0.1 unless --listen
   --listen ADDRESS  listen on ADDRESS instead of 127.0.0.1 (e.g. 0.0.0.0: anyone on the network can drive the robot)
   --speed X|max     0.1..1 of real time (default 1), or max: as fast as possible
@@ -34,6 +34,7 @@ const USAGE: &str =
   --no-fifo         keep the loop thread at normal priority (by default it asks for SCHED_FIFO, granted to root)
   --bench SECONDS   run the loop paced for SECONDS without a server, print the runner's figures as JSON
   --batch N         run experiment N (1..11) as fast as possible, print its figures as JSON, --csv writes the outputs
+  --repeat R        with --batch: run it R times, print the fastest, the median and the slowest
   --record PATH     record the session (every step's inputs and outputs, every command) into PATH, a CSV that
                     examples/python/live_replay.py replays through FMPy and examples/python/replay.py shows in 3D
   --robot, --controller  the FMUs (default target/fmu/FanucAM100iB.fmu, target/fmu/FanucAM100iBController.fmu)";
@@ -50,6 +51,7 @@ struct Options {
     batch: Option<usize>,
     csv: Option<PathBuf>,
     record: Option<PathBuf>,
+    repeat: usize,
 }
 
 fn root() -> PathBuf {
@@ -69,6 +71,7 @@ fn options() -> Result<Options, String> {
         batch: None,
         csv: None,
         record: None,
+        repeat: 1,
     };
     let mut args = std::env::args().skip(1);
     while let Some(a) = args.next() {
@@ -106,6 +109,11 @@ fn options() -> Result<Options, String> {
                         .ok_or(format!("--batch {v}: an experiment 1..11"))?,
                 );
             }
+            "--repeat" => {
+                let v = value("--repeat")?;
+                o.repeat =
+                    v.parse().ok().filter(|n| (1..=1000).contains(n)).ok_or(format!("--repeat {v}: 1..1000 runs"))?;
+            }
             "--csv" => o.csv = Some(value("--csv")?.into()),
             "--record" => o.record = Some(value("--record")?.into()),
             "--help" | "-h" => {
@@ -138,7 +146,7 @@ fn run() -> Result<(), String> {
     let robot = Unpacked::open(&o.robot, &unpacked.join("robot"))?;
     let controller = Unpacked::open(&o.controller, &unpacked.join("controller"))?;
     if let Some(no) = o.batch {
-        return batch(robot, controller, no, o.csv, o.record);
+        return batch(robot, controller, no, o.repeat, o.csv, o.record);
     }
     let urdf = std::fs::read_to_string(robot.dir.join("resources/FanucAM100iB.urdf"))
         .map_err(|e| format!("the robot FMU's URDF: {e}"))?;
@@ -200,34 +208,23 @@ fn report_recording(runner: &mut Runner) -> Result<(), String> {
     Ok(())
 }
 
-/// Experiment `no` as fast as possible from its start pose: the closed loop through the C API,
-/// every output recorded in memory (reserved before), optionally written as CSV.
+/// Experiment `no` as fast as possible from its start pose, `repeat` times (the figures: the
+/// fastest, the median and the slowest; the outputs, CSV and recording of the first run).
 fn batch(
     robot: Unpacked,
     controller: Unpacked,
     no: usize,
+    repeat: usize,
     csv: Option<PathBuf>,
     record: Option<PathBuf>,
 ) -> Result<(), String> {
-    let (start, _) = am100ib::control::experiment(no).map_err(|e| e.to_string())?;
-    let mut runner = Runner::new(robot, controller, Some(start), Speed::AsFastAsPossible, false)?;
-    if let Some(path) = &record {
-        runner.record_to(path)?;
+    let (rows, first) = batch_run(robot.clone(), controller.clone(), no, record)?;
+    let mut walls = vec![first];
+    for _ in 1..repeat {
+        walls.push(batch_run(robot.clone(), controller.clone(), no, None)?.1);
     }
-    runner.command(Command::Override(100.0))?;
-    let t0 = Instant::now();
-    runner.command(Command::Experiment(no))?;
-    let mut rows = Vec::with_capacity(20_000);
-    rows.push(runner.lp.sample);
-    while runner.lp.jog.activity != Activity::Idle {
-        // Hold to run: the batch holds the key (the pendant's clock is the simulation time).
-        let t = runner.lp.sample.t;
-        runner.lp.jog.heartbeat(t);
-        runner.step()?;
-        rows.push(runner.lp.sample);
-    }
-    let wall = t0.elapsed().as_secs_f64();
-    report_recording(&mut runner)?;
+    walls.sort_by(f64::total_cmp);
+    let (wall, median, slowest) = (walls[0], walls[walls.len() / 2], walls[walls.len() - 1]);
     let simulated = rows.last().unwrap().t;
     if let Some(path) = csv {
         let mut text = String::from("time");
@@ -249,7 +246,38 @@ fn batch(
     println!(
         "{}",
         serde_json::json!({"experiment": no, "steps": rows.len() - 1, "step": STEP, "simulated": simulated,
-            "wall": wall, "rtf": simulated / wall})
+            "repeat": repeat, "wall": wall, "rtf": simulated / wall, "wallMedian": median,
+            "rtfMedian": simulated / median, "wallMax": slowest, "usPerStep": wall / (rows.len() - 1) as f64 * 1e6})
     );
     Ok(())
+}
+
+/// One run of [`batch`]: the closed loop through the C API, every output kept in memory
+/// (reserved before); the wall time of the run (the instantiation before it not counted).
+fn batch_run(
+    robot: Unpacked,
+    controller: Unpacked,
+    no: usize,
+    record: Option<PathBuf>,
+) -> Result<(Vec<live::closed_loop::Sample>, f64), String> {
+    let (start, _) = am100ib::control::experiment(no).map_err(|e| e.to_string())?;
+    let mut runner = Runner::new(robot, controller, Some(start), Speed::AsFastAsPossible, false)?;
+    if let Some(path) = &record {
+        runner.record_to(path)?;
+    }
+    runner.command(Command::Override(100.0))?;
+    let t0 = Instant::now();
+    runner.command(Command::Experiment(no))?;
+    let mut rows = Vec::with_capacity(20_000);
+    rows.push(runner.lp.sample);
+    while runner.lp.jog.activity != Activity::Idle {
+        // Hold to run: the batch holds the key (the pendant's clock is the simulation time).
+        let t = runner.lp.sample.t;
+        runner.lp.jog.heartbeat(t);
+        runner.step()?;
+        rows.push(runner.lp.sample);
+    }
+    let wall = t0.elapsed().as_secs_f64();
+    report_recording(&mut runner)?;
+    Ok((rows, wall))
 }

@@ -19,6 +19,7 @@ def call(*args):
 
 @pytest.mark.parametrize("script", ["examples/python/closed_loop.py", "examples/python/experiment.py",
                                     "examples/python/experiments.py", "examples/python/replay.py",
+                                    "examples/python/live_replay.py", "examples/python/live_bench.py",
                                     "ssp/generate.py", "ssp/run.py"])
 def test_every_script_has_help(script):
     r = call(script, "--help")
@@ -50,6 +51,13 @@ def test_an_experiment_outside_the_paper_is_refused(fmu_path):
 def test_fmus_in_the_wrong_order_are_refused(fmu_path, controller_fmu_path):
     r = call("examples/python/experiment.py", controller_fmu_path, fmu_path)
     refused(r, "FanucAM100iBController FMU, not FanucAM100iB", "robot FMU first")
+
+
+def test_a_replay_of_what_is_not_a_recording_says_how_to_make_one(tmp_path):
+    refused(call("examples/python/live_replay.py", tmp_path / "missing.csv"), "does not exist", "--record")
+    result = tmp_path / "result.csv"
+    result.write_text("time,joint[1].angle\n0,0\n")
+    refused(call("examples/python/live_replay.py", result), "not a live recording", "live --record")
 
 
 def test_ssp_run_before_generate_says_to_generate(tmp_path):

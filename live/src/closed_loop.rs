@@ -99,6 +99,37 @@ pub struct ClosedLoop {
     pub start_time: f64,
 }
 
+/// The payload's parameters, by name (both FMUs have them: one parameter set).
+fn payload_values(p: &Payload) -> [(&'static str, f64); 4] {
+    [("payload.mass", p.mass), ("payload.com.x", p.com[0]), ("payload.com.y", p.com[1]), ("payload.com.z", p.com[2])]
+}
+
+/// The controller's settings for this master: the external reference, no prediction.
+const REFERENCE_SOURCE: (&str, i32) = ("reference.source", 1);
+const PREDICTION: (&str, bool) = ("control.prediction", false);
+
+/// The controller's external reference at the start: at rest at `q0`.
+fn external_start(q0: &[f64; 6]) -> Vec<(String, f64)> {
+    let mut values = Vec::with_capacity(18);
+    for (what, v) in [("angle", Some(q0)), ("speed", None), ("acceleration", None)] {
+        for i in 0..6 {
+            values.push((format!("reference[{}].external.{what}", i + 1), v.map_or(0.0, |q| q[i])));
+        }
+    }
+    values
+}
+
+/// The robot's start pose parameters, by name.
+fn initial_angles(q0: &[f64; 6]) -> Vec<(String, f64)> {
+    (0..6).map(|i| (format!("joint[{}].initialAngle", i + 1), q0[i])).collect()
+}
+
+/// Sets `values` (Real variables by name) on `inst` of `fmu`.
+fn set_reals<S: AsRef<str>>(fmu: &Unpacked, inst: &Instance, values: &[(S, f64)]) -> Result<(), String> {
+    let vrs = values.iter().map(|(n, _)| fmu.vr(n.as_ref())).collect::<Result<Vec<_>, _>>()?;
+    inst.set_real(&vrs, &values.iter().map(|(_, v)| *v).collect::<Vec<_>>())
+}
+
 fn cat<const N: usize>(parts: &[[u32; 6]]) -> [u32; N] {
     let mut out = [0; N];
     for (k, p) in parts.iter().enumerate() {
@@ -143,19 +174,16 @@ impl ClosedLoop {
         };
         let mut r = Instance::new(robot, "robot")?;
         let mut c = Instance::new(controller, "controller")?;
-        // Set before initialization: the payload on both (one parameter set), the controller
-        // on the external reference; the start pose once known (below).
-        let payload_vrs = ["payload.mass", "payload.com.x", "payload.com.y", "payload.com.z"];
-        let payload_values = [payload.mass, payload.com[0], payload.com[1], payload.com[2]];
+        // Set before initialization (start_values lists the same): the payload on both (one
+        // parameter set), the controller's settings; the start pose once known (below).
         for (fmu, inst) in [(robot, &r), (controller, &c)] {
-            let vrs = payload_vrs.iter().map(|n| fmu.vr(n)).collect::<Result<Vec<_>, _>>()?;
-            inst.set_real(&vrs, &payload_values)?;
+            set_reals(fmu, inst, &payload_values(&payload))?;
         }
-        c.set_integer(&[controller.vr("reference.source")?], &[1])?;
-        c.set_boolean(&[controller.vr("control.prediction")?], &[false])?;
+        c.set_integer(&[controller.vr(REFERENCE_SOURCE.0)?], &[REFERENCE_SOURCE.1])?;
+        c.set_boolean(&[controller.vr(PREDICTION.0)?], &[PREDICTION.1])?;
         let initial = robot.axes("joint[{i}].initialAngle")?;
         if let Some(q) = q {
-            r.set_real(&initial, q.as_slice())?;
+            set_reals(robot, &r, &initial_angles(&q.into()))?;
         }
         r.enter_initialization(start)?;
         // The parameters are readable in initialization mode: the axes and drives as the
@@ -170,9 +198,7 @@ impl ClosedLoop {
         let mut q0 = [0.0; 6];
         r.get_real(&initial, &mut q0)?;
         let q = Vec6::from(q0);
-        let mut external = [0.0; 18];
-        external[..6].copy_from_slice(q.as_slice());
-        c.set_real(&cv.inputs[..18], &external)?;
+        set_reals(controller, &c, &external_start(&q0))?;
         c.enter_initialization(start)?;
         r.exit_initialization()?;
         c.exit_initialization()?;
@@ -199,27 +225,18 @@ impl ClosedLoop {
     /// and variable name, and the start time (for a recording: enough to make the same
     /// instances again). The robot's start pose is given even when it was its default.
     pub fn start_values(&self) -> serde_json::Value {
-        let p = &self.payload;
-        let payload = [
-            ("payload.mass", p.mass),
-            ("payload.com.x", p.com[0]),
-            ("payload.com.y", p.com[1]),
-            ("payload.com.z", p.com[2]),
-        ];
-        let mut robot = serde_json::Map::new();
-        let mut controller = serde_json::Map::new();
-        for (name, v) in payload {
-            robot.insert(name.into(), v.into());
-            controller.insert(name.into(), v.into());
-        }
-        controller.insert("reference.source".into(), 1.into());
-        controller.insert("control.prediction".into(), false.into());
-        for i in 0..6 {
-            robot.insert(format!("joint[{}].initialAngle", i + 1), self.start_angle[i].into());
-            controller.insert(format!("reference[{}].external.angle", i + 1), self.start_angle[i].into());
-            controller.insert(format!("reference[{}].external.speed", i + 1), 0.0.into());
-            controller.insert(format!("reference[{}].external.acceleration", i + 1), 0.0.into());
-        }
+        use serde_json::{Map, Value};
+        let reals = |values: &mut Map<String, Value>, named: Vec<(String, f64)>| {
+            values.extend(named.into_iter().map(|(n, v)| (n, v.into())));
+        };
+        let payload: Vec<(String, f64)> = payload_values(&self.payload).map(|(n, v)| (n.to_string(), v)).into();
+        let (mut robot, mut controller) = (Map::new(), Map::new());
+        reals(&mut robot, payload.clone());
+        reals(&mut robot, initial_angles(&self.start_angle));
+        reals(&mut controller, payload);
+        controller.insert(REFERENCE_SOURCE.0.into(), REFERENCE_SOURCE.1.into());
+        controller.insert(PREDICTION.0.into(), PREDICTION.1.into());
+        reals(&mut controller, external_start(&self.start_angle));
         serde_json::json!({"time": self.start_time, "robot": robot, "controller": controller})
     }
 

@@ -135,7 +135,8 @@ class Pendant {
     while (h.t.length && h.t[0] < m.t - HISTORY) for (const k of Object.keys(h)) h[k].shift();
     const r = m.runner;
     $("figures").textContent =
-      `real-time factor ${r.rtf.toFixed(4)}   speed ${m.speed}x   ${r.fifo ? "SCHED_FIFO" : "normal priority"}\n` +
+      `real-time factor ${r.rtf.toFixed(4)}   speed ${m.speed}x   ${r.fifo ? "SCHED_FIFO" : "normal priority"}` +
+      `${m.recording ? "   recording (--record)" : ""}\n` +
       `compute   p50 ${r.computeP50} us  p99 ${r.computeP99} us  max ${r.computeMax.toFixed(0)} us\n` +
       `lateness  p50 ${r.lateP50} us  p99 ${r.lateP99} us  max ${r.lateMax.toFixed(0)} us\n` +
       `overruns ${r.overruns}   resyncs ${r.resyncs}   steps ${r.steps}   loop CPU ${(100 * r.cpuShare).toFixed(1)} %`;

@@ -6,6 +6,9 @@
 //!   [`am100ib::robot`] integrated by [`am100ib::sim`].
 //! - [`controller_fmu`]: the controller as an FMU model (`FanucAM100iBController`): the
 //!   computed-torque controller of [`am100ib::control`].
+//! - [`parameters`]: the robot's parameter variables, which both FMUs declare.
+//! - [`shared_variables`]: the value references that join the two FMUs, and the J3 note of
+//!   their joint variables.
 //! - [`units`]: the units of both variable tables.
 //!
 //! The layers: `am100ib` (`crates/am100ib/`) is the dynamics library, free of FMI;
@@ -18,5 +21,7 @@
 //! model (`fmus/robot/`: `export_fmi2_model_exchange!(fanuc_am100ib::robot_fmu::RobotFmu)`,
 //! `fmus/controller/`: `export_fmi2_model_exchange!(fanuc_am100ib::controller_fmu::ControllerFmu)`).
 pub mod controller_fmu;
+pub mod parameters;
 pub mod robot_fmu;
+pub mod shared_variables;
 pub mod units;

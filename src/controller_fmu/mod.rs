@@ -18,14 +18,15 @@
 //! The controller's internal robot model (inverse dynamics, gear ratios, rotor
 //! inertias, friction, joint limits and maximum speeds, the drives' peak torques, and the
 //! prediction) is built from the robot's parameters, which this FMU declares as the robot
-//! FMU does ([`crate::robot_fmu::parameters`]: the same names, units, descriptions, starts,
+//! FMU does ([`crate::parameters`]: the same names, units, descriptions, starts,
 //! minimums and value references), when initialization ends; a set that
 //! [`RobotParams::validate`] refuses is refused with the robot's message. One set of
 //! parameter values (the SSP's `.ssv`) thus parameterizes the robot and the controller's
 //! model of it alike.
 //!
 //! Value references, `base + i` for axis `i = 1..6` (the measured inputs have the
-//! value references of the robot's outputs, the torque output that of its input):
+//! value references of the robot's outputs, the torque output that of its input: both
+//! from [`crate::shared_variables`]):
 //!
 //! | vr | variables |
 //! |---|---|
@@ -43,8 +44,11 @@
 //! | 3100 | calculated parameter `trajectory.duration` |
 //! | 4000.. | `reference.source` and the external reference inputs (`external`) |
 
-use crate::robot_fmu::parameters::{self, check_inertia_matrix};
-use crate::robot_fmu::DEFAULT_SOLVER_STEP;
+pub mod external;
+mod model_exchange;
+
+use crate::parameters::{self, check_inertia_matrix, DEFAULT_SOLVER_STEP};
+use crate::shared_variables::{j3_note, VR_DRIVE_TORQUE, VR_JOINT_ANGLE, VR_JOINT_SPEED, VR_TIME};
 use crate::units as u;
 use am100ib::control::{experiment, max_speeds, DEFAULT_BANDWIDTH_HZ};
 use am100ib::control::{
@@ -61,10 +65,6 @@ pub const DEFAULT_EXPERIMENT: i32 = 1;
 pub const DEFAULT_DWELL_BEFORE: f64 = 0.1;
 pub const DEFAULT_DWELL_AFTER: f64 = 0.5;
 
-const VR_TIME: u32 = 0;
-const VR_DRIVE_TORQUE: u32 = 100;
-const VR_JOINT_ANGLE: u32 = 200;
-const VR_JOINT_SPEED: u32 = 210;
 const VR_REFERENCE_ANGLE: u32 = 300;
 const VR_REFERENCE_SPEED: u32 = 310;
 const VR_TRACKING_ERROR: u32 = 320;
@@ -242,15 +242,6 @@ impl ControllerFmu {
     }
 }
 
-/// " (...)" on J3, whose controller angle is not its physical axis angle.
-fn j3_note(i: u32) -> &'static str {
-    if i == 3 {
-        " (controller convention: forearm relative to the horizontal)"
-    } else {
-        ""
-    }
-}
-
 impl FmuModel for ControllerFmu {
     const MODEL_IDENTIFIER: &'static str = "FanucAM100iBController";
     const MODEL_NAME: &'static str = "Fanuc AM100iB controller";
@@ -347,7 +338,7 @@ without the prediction's cost; also right for a master that steps the robot firs
 outputs at the step's end)")
             .start(d.prediction)
             .stored(place!(|m: Self| m.settings.prediction));
-        external::declare_source(&mut t);
+        external::declare_source(&mut t, place!(|m: Self| m.settings.reference_source));
         t.calculated_parameter("trajectory.duration", VR_DURATION)
             .unit(u::TIME)
             .description("whole duration of the trajectory: dwell before, motion, dwell after")
@@ -366,7 +357,7 @@ outputs at the step's end)")
             .description_per_axis(|i| format!("measured speed of J{i}{} (the robot's joint[{i}].speed)", j3_note(i)))
             .start(0.0)
             .stored_axis(axis_place!(|m: Self, i| m.speed[i]));
-        external::declare_inputs(&mut t);
+        external::declare_inputs(&mut t, |m: &Self| &m.external, |m: &mut Self| &mut m.external);
 
         // Outputs.
         // The torque depends on every input: the measurement, and the external reference (the
@@ -498,9 +489,6 @@ outputs at the step's end)")
     }
 }
 
-pub mod external;
-mod model_exchange;
-
 #[cfg(test)]
 mod tests {
     use super::*;
@@ -603,5 +591,70 @@ mod tests {
         restored.restored().unwrap();
         assert_eq!(restored, m);
         assert!(t.deserialize(&bytes[1..], &mut ControllerFmu::new()).is_err());
+    }
+
+    /// A sequential master streaming the built-in trajectory as the external reference
+    /// gets the built-in mode's torques to the bit at every communication point (the
+    /// measurement a little off the reference, so that the feedback acts); after a step (the
+    /// Jacobi torque) the carried-on reference differs from the trajectory's by the jerk
+    /// term only.
+    #[test]
+    fn streaming_the_trajectory_gives_the_built_in_torques() {
+        use fmi2_export::table::Phase::Initialized as Running;
+        let t = ControllerFmu::table();
+        let h = 1e-3;
+        let mut built_in = ControllerFmu::new();
+        built_in.set_start_time(0.0);
+        built_in.exit_initialization().unwrap();
+        let trajectory = built_in.controller.as_ref().unwrap().controller().trajectory.clone();
+        let mut streamed = ControllerFmu::new();
+        t.set(&mut streamed, external::VR_SOURCE, external::SOURCE_EXTERNAL, Before).unwrap();
+        let start = trajectory.sample(0.0);
+        for i in 0..6 {
+            t.set(&mut streamed, external::VR_ANGLE + 1 + i as u32, start.0[i], Before).unwrap();
+        }
+        streamed.values_changed();
+        streamed.set_start_time(0.0);
+        streamed.exit_initialization().unwrap();
+        assert_eq!(streamed.outputs.torque, built_in.outputs.torque, "the start-up torque");
+        let mut worst_after_step: f64 = 0.0;
+        for k in 0..2100 {
+            // The controller's clock, as a master's: the sum of the steps.
+            let time = built_in.time;
+            let (angle, speed, acceleration) = trajectory.sample(time);
+            let measured = angle + Vec6::repeat(1e-4 * (k as f64 * 0.01).sin());
+            for (m, external) in [(&mut built_in, false), (&mut streamed, true)] {
+                for i in 0..6u32 {
+                    let j = i as usize;
+                    t.set(m, 201 + i, measured[j], Running).unwrap();
+                    t.set(m, 211 + i, speed[j], Running).unwrap();
+                    if external {
+                        t.set(m, external::VR_ANGLE + 1 + i, angle[j], Running).unwrap();
+                        t.set(m, external::VR_SPEED + 1 + i, speed[j], Running).unwrap();
+                        t.set(m, external::VR_ACCELERATION + 1 + i, acceleration[j], Running).unwrap();
+                    }
+                }
+                m.values_changed();
+            }
+            assert_eq!(streamed.outputs.torque, built_in.outputs.torque, "after the inputs at t = {time}");
+            assert_eq!(streamed.outputs.reference_angle, built_in.outputs.reference_angle);
+            built_in.do_step(time, h);
+            streamed.do_step(time, h);
+            worst_after_step = worst_after_step.max((streamed.outputs.torque - built_in.outputs.torque).amax());
+        }
+        // The carried-on reference misses jerk * h^3 / 6 in angle and jerk * h^2 / 2 in
+        // speed: a few mN.m through the gains at the peak jerk of experiment 1.
+        assert!(worst_after_step > 0.0 && worst_after_step < 0.05, "{worst_after_step} N.m");
+    }
+
+    #[test]
+    fn a_source_other_than_0_or_1_is_refused_by_name() {
+        let t = ControllerFmu::table();
+        let mut m = ControllerFmu::new();
+        let e = t.set(&mut m, external::VR_SOURCE, 2, Before).unwrap_err().to_string();
+        assert!(e.contains("reference.source = 2"), "{e}");
+        let e = t.set(&mut m, external::VR_ANGLE + 1, f64::INFINITY, Before).unwrap_err().to_string();
+        assert!(e.contains("reference[1].external.angle"), "{e}");
+        assert_eq!(m, ControllerFmu::new());
     }
 }

@@ -14,7 +14,7 @@
 //! | 400..408 | `tcp.x/y/z`, `tcp.w/p/r`, `tcp.vx/vy/vz` |
 //! | 500..506 | energies |
 //! | 510, 511, 512, 515, 516 | model exchange: the derivatives of the energy integrals (500, 501, 502, 505, 506) |
-//! | 1000 + k | row k of [`parameter_table`](am100ib::robot::parameter_table) (`drive[i].peakTorque` among them), declared by [`parameters`] (the controller FMU declares them too) |
+//! | 1000 + k | row k of [`parameter_table`](am100ib::robot::parameter_table) (`drive[i].peakTorque` among them), declared by [`crate::parameters`] (the controller FMU declares them too) |
 //! | 2000, 2001, 2002 | `solver.step`, `hardStops.enabled`, `hardStops.eventIndicators` |
 //! | 2011.., 2021.. | `joint[i].initialAngle`, `.initialSpeed` |
 //!
@@ -26,6 +26,11 @@ use std::fmt;
 
 use std::cell::OnceCell;
 
+use crate::parameters;
+pub use crate::parameters::DEFAULT_SOLVER_STEP;
+use crate::shared_variables::{
+    j3_note_with_physical as j3_note, physical_j3_note, VR_DRIVE_TORQUE, VR_JOINT_ANGLE, VR_JOINT_SPEED, VR_TIME,
+};
 use crate::units as u;
 use am100ib::robot::{
     controller_to_physical, electrics, hard_stops::Contacts, kinetic_energy, link_poses, physical_to_controller,
@@ -38,8 +43,6 @@ use fmi2_export::variables::{Causality, Unit, Variability};
 use fmi2_export::{axis_place, place};
 use fmi2_export::{FmuModel, ModelError, ModelExchangeInfo, StepOutcome};
 
-/// Default internal integration step (s); see the accuracy tests in `tests/physics/dynamics_laws.rs`.
-pub const DEFAULT_SOLVER_STEP: f64 = 1.0e-3;
 /// Bounds of `solver.step` (s): below 1e-7 s a communication step of 1 s would take
 /// 10^7 substeps; 0.1 s is a hard cap. Within them, `exit_initialization` refuses a step
 /// too large for the stiffest mode of the parameter set (`sim::stability`): with the
@@ -47,12 +50,8 @@ pub const DEFAULT_SOLVER_STEP: f64 = 1.0e-3;
 pub const MIN_SOLVER_STEP: f64 = 1.0e-7;
 pub const MAX_SOLVER_STEP: f64 = 0.1;
 
-const VR_TIME: u32 = 0;
-const VR_DRIVE_TORQUE: u32 = 100;
 const VR_DRIVE_FRICTION: u32 = 110;
 const VR_DRIVE_SATURATED: u32 = 120;
-const VR_JOINT_ANGLE: u32 = 200;
-const VR_JOINT_SPEED: u32 = 210;
 const VR_JOINT_ACCELERATION: u32 = 220;
 const VR_JOINT_TORQUE: u32 = 230;
 const VR_MOTOR_TORQUE: u32 = 300;
@@ -443,24 +442,6 @@ fn check_start_within_limits(params: &RobotParams, start: &Vec6) -> Result<(), S
     Ok(())
 }
 
-/// " (...)" on J3, whose controller angle is not its physical axis angle.
-fn j3_note(i: u32) -> &'static str {
-    if i == 3 {
-        " (controller convention: forearm relative to the horizontal; physical J3 axis = J2 + J3)"
-    } else {
-        ""
-    }
-}
-
-/// " (...)" on physical J3, which is not the controller's J3.
-fn physical_j3_note(i: u32) -> &'static str {
-    if i == 3 {
-        " (physical J3: forearm relative to the upper arm, joint[2] + joint[3] in the controller convention)"
-    } else {
-        ""
-    }
-}
-
 /// A block of six computed outputs of [`DriveOutputs`].
 struct OutputBlock {
     vr: u32,
@@ -709,8 +690,8 @@ motors), TCP pose and energies out.";
             let b = t.output(block.name, block.vr).axes(6).unit(block.unit).description_per_axis(move |i| {
                 description
                     .replace("{i}", &i.to_string())
-                    .replace("{c}", j3_note(i))
-                    .replace("{p}", physical_j3_note(i))
+                    .replace("{c}", &j3_note(i))
+                    .replace("{p}", &physical_j3_note(i))
             });
             let b = match block.feedthrough {
                 Feedthrough::None => b,
@@ -910,4 +891,3 @@ motors), TCP pose and energies out.";
 }
 
 mod model_exchange;
-pub mod parameters;

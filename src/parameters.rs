@@ -1,6 +1,7 @@
 //! The robot's parameter variables, declared once for every FMU whose model uses them:
-//! the robot FMU ([`super::RobotFmu`], whose physics they are) and the controller FMU
-//! ([`crate::controller_fmu::ControllerFmu`], whose internal robot model they are).
+//! the robot FMU ([`crate::robot_fmu::RobotFmu`], whose physics they are) and the controller FMU
+//! ([`crate::controller_fmu::ControllerFmu`], whose internal robot model they are). Below
+//! both, so that neither model imports the other.
 //!
 //! Row `k` of [`parameter_table`] is the parameter variable at value reference
 //! [`VR_PARAMETER`]` + k`, with the row's name, unit, description (its default's source
@@ -11,6 +12,11 @@
 use crate::units::unit_of;
 use am100ib::robot::{controller_to_physical, parameter_table, MotorInputs, RobotParams, RobotSystem, Vec6};
 use fmi2_export::table::{Place, Table};
+
+/// Default of the robot FMU's `solver.step` (s), its internal RK4 step, which the
+/// controller FMU's one-step prediction integrates at too; see the accuracy tests in
+/// `tests/physics/dynamics_laws.rs`.
+pub const DEFAULT_SOLVER_STEP: f64 = 1.0e-3;
 
 /// Value reference of row 0 of [`parameter_table`]; row `k` is at `VR_PARAMETER + k`.
 pub const VR_PARAMETER: u32 = 1000;

@@ -4,9 +4,9 @@
 //! The state vector (the order of `<ModelStructure>/<Derivatives>`, derivatives by value
 //! reference): the six joint angles and the six speeds in the controller convention (the
 //! variables `joint[i].angle` and `joint[i].speed`, whose derivatives are
-//! `joint[i].speed` and `joint[i].acceleration`), then the five energy integrals of
-//! `sim::State` (`drives.energy`, `friction.energy`, `stops.work`,
-//! `drives.electricalEnergy`, `drives.copperLoss`, derivatives `der(...)`). The
+//! `joint[i].speed` and `joint[i].acceleration`), then the integrals of
+//! [`super::outputs::OUTPUTS`] in value-reference order (`drives.energy`, `friction.energy`,
+//! `stops.work`, `drives.electricalEnergy`, `drives.copperLoss`, derivatives `der(...)`). The
 //! derivatives are [`Rate::from_evaluation`], the rates the co-simulation integrator
 //! integrates ([`Rate::of`]), so both interfaces integrate the same equations; every energy
 //! book of co-simulation is a state here, none is co-simulation only.
@@ -18,7 +18,7 @@
 //! the branches of the state itself, in either setting of `hardStops.eventIndicators`.
 //! With event indicators (the default) each switch is also a state event, so that a
 //! variable-step solver stops at the kink instead of stepping over it: between events each
-//! stop is held on a branch (`held`), indicator `i` is joint `i`'s margin to the end of
+//! stop is held on a branch (`stops_held`), indicator `i` is joint `i`'s margin to the end of
 //! that branch (`hard_stops::branch_margin`: positive on the branch, zero at the switch),
 //! and `fmi2NewDiscreteStates` moves the stops onto the branches of the state reached. A
 //! step event (`fmi2CompletedIntegratorStep`) catches a switch that a master without
@@ -51,13 +51,15 @@
 //! co-simulation at the current states: `joint[i].acceleration` is what
 //! `fmi2GetDerivatives` returns.
 
-use super::RobotFmu;
+use super::drive_limits::sides_of;
+use super::held_stops::{codes_of, contact_code, held_contacts};
+use super::model::RobotFmu;
+use super::outputs::integrals;
 use am100ib::robot::{
     controller_to_physical,
-    hard_stops::{branch_margin, contacts, Contact, Contacts, Side},
+    hard_stops::{branch_margin, contacts},
     physical_to_controller, Vec6, N_JOINTS,
 };
-use am100ib::sim::{HeldInputs, Rate};
 use fmi2_export::{EventInfo, ModelError, ModelExchange, StepEvent};
 
 /// How far ahead (s) an event looks for the branch a stop enters when the solver located
@@ -66,55 +68,14 @@ use fmi2_export::{EventInfo, ModelError, ModelExchange, StepEvent};
 /// (about 0.2 ms at 3 rad/s), far above the time resolution of a located root.
 const SWITCH_LOOKAHEAD: f64 = 1e-9;
 
-/// The FMU-state code of `stops.held[i]` while the stops are not held (co-simulation, and
-/// model exchange before its first event).
-pub const NOT_HELD: i32 = -1;
-
-/// The FMU-state code of a branch (`stops.held[i]`).
-pub fn contact_code(c: Contact) -> i32 {
-    match c {
-        Contact::Free => 0,
-        Contact::Ramp(Side::Upper) => 1,
-        Contact::Full(Side::Upper) => 2,
-        Contact::Ramp(Side::Lower) => 3,
-        Contact::Full(Side::Lower) => 4,
-    }
-}
-
-fn contact_of_code(code: i32) -> Option<Contact> {
-    [
-        Contact::Free,
-        Contact::Ramp(Side::Upper),
-        Contact::Full(Side::Upper),
-        Contact::Ramp(Side::Lower),
-        Contact::Full(Side::Lower),
-    ]
-    .into_iter()
-    .find(|&c| contact_code(c) == code)
-}
-
 impl RobotFmu {
-    /// The branches of the current state: those the dynamics are evaluated on.
-    pub(super) fn state_contacts(&self) -> Contacts {
-        contacts(&self.system.params, &self.state.q, &self.state.v)
-    }
-
-    /// The branches the stops are held on; `None` while they are not held (codes checked
-    /// by [`RobotFmu::check_held`]; the six are held or released together).
-    fn held_contacts(&self) -> Option<Contacts> {
-        if self.held.contains(&NOT_HELD) {
-            return None;
-        }
-        Some(std::array::from_fn(|i| contact_of_code(self.held[i]).unwrap_or(Contact::Free)))
-    }
-
     /// At an event: move every stop that reached the end of its held branch onto the
     /// branch the motion enters. A stop whose margin is zero (the switch located to the
     /// bit) is still on the old branch by [`contacts`]; it takes the branch of the state
     /// [`SWITCH_LOOKAHEAD`] later.
     fn switch_held_contacts(&mut self) {
         let now = self.state_contacts();
-        let held = self.held_contacts().unwrap_or(now);
+        let held = held_contacts(&self.stops_held).unwrap_or(now);
         let ahead = self.rates().map(|r| {
             let s = self.state.advanced(SWITCH_LOOKAHEAD, &r);
             contacts(&self.system.params, &s.q, &s.v)
@@ -127,40 +88,8 @@ impl RobotFmu {
                 Some(ahead) if now[i] == held[i] && at_switch => ahead[i],
                 _ => now[i],
             };
-            self.held[i] = contact_code(next);
+            self.stops_held[i] = contact_code(next);
         }
-    }
-
-    /// Event indicators 7..12 (`z[6..12]`): how far each drive's command is inside the side
-    /// of its peak torque the drive is held on (`drive_side`), positive while it stays there:
-    /// `peak - |torque|` within, `torque - peak` at `+peak`, `-torque - peak` at `-peak`
-    /// (1 for a drive without a limit).
-    fn peak_torque_margins(&self) -> [f64; N_JOINTS] {
-        let (peak, command) = (&self.params.drive_limits.peak, &self.drive_command);
-        std::array::from_fn(|i| match self.drive_side[i] {
-            _ if !peak[i].is_finite() => 1.0,
-            0 => peak[i] - command[i].abs(),
-            side => side as f64 * command[i] - peak[i],
-        })
-    }
-
-    /// `Err` when a restored FMU state holds a branch code that is none, or holds some stops
-    /// and not others.
-    pub(super) fn check_held(&self) -> Result<(), ModelError> {
-        if let Some(i) = self.held.iter().position(|&c| c != NOT_HELD && contact_of_code(c).is_none()) {
-            return Err(ModelError(format!(
-                "stops.held[{}] = {} is not a branch code (0..4, or {NOT_HELD}: not held)",
-                i + 1,
-                self.held[i]
-            )));
-        }
-        if self.held.contains(&NOT_HELD) && self.held.iter().any(|&c| c != NOT_HELD) {
-            return Err(ModelError(format!(
-                "stops.held = {:?}: the six stops are held or released together",
-                self.held
-            )));
-        }
-        Ok(())
     }
 
     /// Whether the stop switches are events (model exchange with event indicators): the
@@ -171,28 +100,9 @@ impl RobotFmu {
 
     /// Hold the stops on the branches of the current state, unless they are held already.
     fn hold_contacts(&mut self) {
-        if self.switches_are_events() && self.held_contacts().is_none() {
-            let c = self.state_contacts();
-            self.held = std::array::from_fn(|i| contact_code(c[i]));
+        if self.switches_are_events() && held_contacts(&self.stops_held).is_none() {
+            self.stops_held = codes_of(&self.state_contacts());
             self.changed();
-        }
-    }
-
-    /// The rates of the state at the current states and inputs; `None` for a singular
-    /// inertia matrix.
-    fn rates(&self) -> Option<Rate> {
-        *self.outputs.rates.get_or_init(|| {
-            let held = HeldInputs::new(&self.system, &self.inputs);
-            self.evaluation().map(|e| Rate::from_evaluation(e, &self.state, &held))
-        })
-    }
-
-    /// The derivatives of the five energy integrals (the `der(...)` variables); NaN when
-    /// the dynamics cannot be evaluated.
-    pub(super) fn energy_rates(&self) -> [f64; 5] {
-        match self.rates() {
-            Some(r) => [r.drive_power, r.friction_power, r.stop_power, r.electrical_power, r.copper_power],
-            None => [f64::NAN; 5],
         }
     }
 }
@@ -203,41 +113,34 @@ impl ModelExchange for RobotFmu {
     }
 
     fn continuous_states(&self, x: &mut [f64]) {
-        let angle = physical_to_controller(&self.state.q);
-        let speed = physical_to_controller(&self.state.v);
-        let s = &self.state;
-        x[..N_JOINTS].copy_from_slice(angle.as_slice());
-        x[N_JOINTS..2 * N_JOINTS].copy_from_slice(speed.as_slice());
-        x[2 * N_JOINTS..].copy_from_slice(&[
-            s.drive_work,
-            s.friction_loss,
-            s.stop_work,
-            s.electrical_energy,
-            s.copper_loss,
-        ]);
+        let (angle, rest) = x.split_at_mut(N_JOINTS);
+        let (speed, integral) = rest.split_at_mut(N_JOINTS);
+        angle.copy_from_slice(physical_to_controller(&self.state.q).as_slice());
+        speed.copy_from_slice(physical_to_controller(&self.state.v).as_slice());
+        for (x, integral) in integral.iter_mut().zip(integrals()) {
+            *x = (integral.state.get)(&self.state);
+        }
     }
 
     fn set_continuous_states(&mut self, x: &[f64]) {
         let s = &mut self.state;
         s.q = controller_to_physical(&Vec6::from_column_slice(&x[..N_JOINTS]));
         s.v = controller_to_physical(&Vec6::from_column_slice(&x[N_JOINTS..2 * N_JOINTS]));
-        let e = &x[2 * N_JOINTS..];
-        (s.drive_work, s.friction_loss, s.stop_work, s.electrical_energy, s.copper_loss) =
-            (e[0], e[1], e[2], e[3], e[4]);
+        for (&x, integral) in x[2 * N_JOINTS..].iter().zip(integrals()) {
+            *(integral.state.get_mut)(s) = x;
+        }
         self.changed();
     }
 
     fn derivatives(&self, dx: &mut [f64]) -> Result<(), ModelError> {
         let r = self.rates().ok_or_else(|| ModelError("the inertia matrix is not positive definite".into()))?;
-        dx[..N_JOINTS].copy_from_slice(physical_to_controller(&r.q).as_slice());
-        dx[N_JOINTS..2 * N_JOINTS].copy_from_slice(physical_to_controller(&r.v).as_slice());
-        dx[2 * N_JOINTS..].copy_from_slice(&[
-            r.drive_power,
-            r.friction_power,
-            r.stop_power,
-            r.electrical_power,
-            r.copper_power,
-        ]);
+        let (angle, rest) = dx.split_at_mut(N_JOINTS);
+        let (speed, integral) = rest.split_at_mut(N_JOINTS);
+        angle.copy_from_slice(physical_to_controller(&r.q).as_slice());
+        speed.copy_from_slice(physical_to_controller(&r.v).as_slice());
+        for (dx, integral) in integral.iter_mut().zip(integrals()) {
+            *dx = (integral.rate)(&r);
+        }
         Ok(())
     }
 
@@ -245,7 +148,7 @@ impl ModelExchange for RobotFmu {
         let (stops, drives) = z.split_at_mut(N_JOINTS);
         if self.switches_are_events() {
             // Before the first event: the margins of the state's branches.
-            let held = self.held_contacts().unwrap_or_else(|| self.state_contacts());
+            let held = held_contacts(&self.stops_held).unwrap_or_else(|| self.state_contacts());
             let j = physical_to_controller(&self.state.q);
             let jd = physical_to_controller(&self.state.v);
             for i in 0..N_JOINTS {
@@ -254,7 +157,7 @@ impl ModelExchange for RobotFmu {
         } else {
             stops.fill(1.0);
         }
-        drives.copy_from_slice(&self.peak_torque_margins());
+        drives.copy_from_slice(&self.drives.margins(&self.params.drive_limits, &self.drive_torque));
     }
 
     fn enter_event_mode(&mut self) {
@@ -281,8 +184,8 @@ impl ModelExchange for RobotFmu {
     fn completed_integrator_step(&mut self) -> StepEvent {
         // A switch the master stepped over without locating it: catch up at an event now.
         let stop_switched =
-            self.switches_are_events() && self.held_contacts().is_some_and(|h| h != self.state_contacts());
-        let limiting_changed = self.sides_of_command() != self.drive_side;
+            self.switches_are_events() && held_contacts(&self.stops_held).is_some_and(|h| h != self.state_contacts());
+        let limiting_changed = sides_of(&self.params.drive_limits, &self.drive_torque) != self.drives.side;
         StepEvent { enter_event_mode: stop_switched || limiting_changed, terminate_simulation: false }
     }
 }

@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="Fanuc AM100iB" guid="{adfa34eb-d1a5-a40d-a257-18ad9e2827a0}" description="Fanuc AM100iB (ARC Mate 100iB) six-axis arc-welding robot: rigid-body dynamics with gear, rotor inertia and friction per axis; driving and friction torques on the motor shafts in; joint and motor kinematics, member and motor loading torques, motor currents, voltages and electrical power (equivalent DC motors), TCP pose and energies out." version="0.1.0" license="MIT" generationTool="fanuc_am100ib 0.1.0 (Rust)" variableNamingConvention="structured" numberOfEventIndicators="12">
+<fmiModelDescription fmiVersion="2.0" modelName="Fanuc AM100iB" guid="{cb3be3d4-df40-45e1-24fa-616ed35dd7d1}" description="Fanuc AM100iB (ARC Mate 100iB) six-axis arc-welding robot: rigid-body dynamics with gear, rotor inertia and friction per axis; driving and friction torques on the motor shafts in; joint and motor kinematics, member and motor loading torques, motor currents, voltages and electrical power (equivalent DC motors), TCP pose and energies out." version="0.1.0" license="MIT" generationTool="fanuc_am100ib 0.1.0 (Rust)" variableNamingConvention="structured" numberOfEventIndicators="12">
   <ModelExchange modelIdentifier="FanucAM100iB" needsExecutionTool="false" completedIntegratorStepNotNeeded="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
   <CoSimulation modelIdentifier="FanucAM100iB" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="false" maxOutputDerivativeOrder="0" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
   <UnitDefinitions>
@@ -205,24 +205,6 @@
     <ScalarVariable name="joint[6].torque" valueReference="236" description="loading torque of member 6: torque the drive transmits to the arm through physical axis 6, i.e. the arm's inverse dynamics for the actual motion minus any hard-stop torque" causality="output" variability="continuous" initial="calculated">
       <Real unit="N.m"/>
     </ScalarVariable>
-    <ScalarVariable name="joint[1].power" valueReference="241" description="mechanical power the drive transmits to the arm through physical axis 1: joint[1].torque times the physical joint speed" causality="output" variability="continuous" initial="calculated">
-      <Real unit="W"/>
-    </ScalarVariable>
-    <ScalarVariable name="joint[2].power" valueReference="242" description="mechanical power the drive transmits to the arm through physical axis 2: joint[2].torque times the physical joint speed" causality="output" variability="continuous" initial="calculated">
-      <Real unit="W"/>
-    </ScalarVariable>
-    <ScalarVariable name="joint[3].power" valueReference="243" description="mechanical power the drive transmits to the arm through physical axis 3 (physical J3: forearm relative to the upper arm, joint[2] + joint[3] in the controller convention): joint[3].torque times the physical joint speed" causality="output" variability="continuous" initial="calculated">
-      <Real unit="W"/>
-    </ScalarVariable>
-    <ScalarVariable name="joint[4].power" valueReference="244" description="mechanical power the drive transmits to the arm through physical axis 4: joint[4].torque times the physical joint speed" causality="output" variability="continuous" initial="calculated">
-      <Real unit="W"/>
-    </ScalarVariable>
-    <ScalarVariable name="joint[5].power" valueReference="245" description="mechanical power the drive transmits to the arm through physical axis 5: joint[5].torque times the physical joint speed" causality="output" variability="continuous" initial="calculated">
-      <Real unit="W"/>
-    </ScalarVariable>
-    <ScalarVariable name="joint[6].power" valueReference="246" description="mechanical power the drive transmits to the arm through physical axis 6: joint[6].torque times the physical joint speed" causality="output" variability="continuous" initial="calculated">
-      <Real unit="W"/>
-    </ScalarVariable>
     <ScalarVariable name="motor[1].torque" valueReference="301" description="loading torque of motor shaft 1: joint[1].torque / drive[1].ratio" causality="output" variability="continuous" initial="calculated">
       <Real unit="N.m"/>
     </ScalarVariable>
@@ -398,19 +380,19 @@
       <Real unit="J" nominal="100"/>
     </ScalarVariable>
     <ScalarVariable name="der(drives.energy)" valueReference="510" description="derivative of drives.energy: power of the six driving torques on the motor shafts" causality="local" variability="continuous">
-      <Real unit="W" derivative="101"/>
+      <Real unit="W" derivative="95"/>
     </ScalarVariable>
     <ScalarVariable name="der(friction.energy)" valueReference="511" description="derivative of friction.energy: power dissipated by friction: internal friction model minus the power of the drive[i].friction inputs" causality="local" variability="continuous">
-      <Real unit="W" derivative="102"/>
+      <Real unit="W" derivative="96"/>
     </ScalarVariable>
     <ScalarVariable name="der(stops.work)" valueReference="512" description="derivative of stops.work: power of the hard stops on the arm" causality="local" variability="continuous">
-      <Real unit="W" derivative="103"/>
+      <Real unit="W" derivative="97"/>
     </ScalarVariable>
     <ScalarVariable name="der(drives.electricalEnergy)" valueReference="515" description="derivative of drives.electricalEnergy: electrical power drawn by the six motors" causality="local" variability="continuous">
-      <Real unit="W" derivative="106"/>
+      <Real unit="W" derivative="100"/>
     </ScalarVariable>
     <ScalarVariable name="der(drives.copperLoss)" valueReference="516" description="derivative of drives.copperLoss: copper loss power of the six motors' windings" causality="local" variability="continuous">
-      <Real unit="W" derivative="107"/>
+      <Real unit="W" derivative="101"/>
     </ScalarVariable>
     <ScalarVariable name="joint[1].origin.x" valueReference="1000" description="x of joint 1's origin in WORLD (on the J1 axis at the J2 axis height) [default: exact: ROS-Industrial fanuc_m6ib_support (m6ib_macro.xacro); reproduces the paper's four forward-kinematics tests (Tables 2-5) to 0.0005 mm]" causality="parameter" variability="fixed">
       <Real unit="m" displayUnit="mm" start="0"/>
@@ -1039,64 +1021,58 @@
       <Unknown index="47" dependencies="2 3 4 5 6 7 8 9 10 11 12 13 20 21 22 23 24 25 26 27 28 29 30 31" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
       <Unknown index="48" dependencies="2 3 4 5 6 7 8 9 10 11 12 13 20 21 22 23 24 25 26 27 28 29 30 31" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
       <Unknown index="49" dependencies="2 3 4 5 6 7 8 9 10 11 12 13 20 21 22 23 24 25 26 27 28 29 30 31" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="50" dependencies="2 3 4 5 6 7 8 9 10 11 12 13 20 21 22 23 24 25 26 27 28 29 30 31" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="51" dependencies="2 3 4 5 6 7 8 9 10 11 12 13 20 21 22 23 24 25 26 27 28 29 30 31" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="52" dependencies="2 3 4 5 6 7 8 9 10 11 12 13 20 21 22 23 24 25 26 27 28 29 30 31" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="53" dependencies="2 3 4 5 6 7 8 9 10 11 12 13 20 21 22 23 24 25 26 27 28 29 30 31" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="54" dependencies="2 3 4 5 6 7 8 9 10 11 12 13 20 21 22 23 24 25 26 27 28 29 30 31" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="55" dependencies="2 3 4 5 6 7 8 9 10 11 12 13 20 21 22 23 24 25 26 27 28 29 30 31" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="56" dependencies="20" dependenciesKind="dependent"/>
-      <Unknown index="57" dependencies="21" dependenciesKind="dependent"/>
-      <Unknown index="58" dependencies="21 22" dependenciesKind="dependent dependent"/>
-      <Unknown index="59" dependencies="23" dependenciesKind="dependent"/>
-      <Unknown index="60" dependencies="24" dependenciesKind="dependent"/>
-      <Unknown index="61" dependencies="25" dependenciesKind="dependent"/>
-      <Unknown index="62" dependencies="26" dependenciesKind="dependent"/>
-      <Unknown index="63" dependencies="27" dependenciesKind="dependent"/>
-      <Unknown index="64" dependencies="27 28" dependenciesKind="dependent dependent"/>
-      <Unknown index="65" dependencies="29" dependenciesKind="dependent"/>
-      <Unknown index="66" dependencies="30" dependenciesKind="dependent"/>
-      <Unknown index="67" dependencies="31" dependenciesKind="dependent"/>
-      <Unknown index="68" dependencies="2 26" dependenciesKind="dependent dependent"/>
-      <Unknown index="69" dependencies="3 27" dependenciesKind="dependent dependent"/>
-      <Unknown index="70" dependencies="4 27 28" dependenciesKind="dependent dependent dependent"/>
-      <Unknown index="71" dependencies="5 29" dependenciesKind="dependent dependent"/>
-      <Unknown index="72" dependencies="6 30" dependenciesKind="dependent dependent"/>
-      <Unknown index="73" dependencies="7 31" dependenciesKind="dependent dependent"/>
-      <Unknown index="74" dependencies="2" dependenciesKind="dependent"/>
-      <Unknown index="75" dependencies="3" dependenciesKind="dependent"/>
-      <Unknown index="76" dependencies="4" dependenciesKind="dependent"/>
-      <Unknown index="77" dependencies="5" dependenciesKind="dependent"/>
-      <Unknown index="78" dependencies="6" dependenciesKind="dependent"/>
-      <Unknown index="79" dependencies="7" dependenciesKind="dependent"/>
+      <Unknown index="50" dependencies="20" dependenciesKind="dependent"/>
+      <Unknown index="51" dependencies="21" dependenciesKind="dependent"/>
+      <Unknown index="52" dependencies="21 22" dependenciesKind="dependent dependent"/>
+      <Unknown index="53" dependencies="23" dependenciesKind="dependent"/>
+      <Unknown index="54" dependencies="24" dependenciesKind="dependent"/>
+      <Unknown index="55" dependencies="25" dependenciesKind="dependent"/>
+      <Unknown index="56" dependencies="26" dependenciesKind="dependent"/>
+      <Unknown index="57" dependencies="27" dependenciesKind="dependent"/>
+      <Unknown index="58" dependencies="27 28" dependenciesKind="dependent dependent"/>
+      <Unknown index="59" dependencies="29" dependenciesKind="dependent"/>
+      <Unknown index="60" dependencies="30" dependenciesKind="dependent"/>
+      <Unknown index="61" dependencies="31" dependenciesKind="dependent"/>
+      <Unknown index="62" dependencies="2 26" dependenciesKind="dependent dependent"/>
+      <Unknown index="63" dependencies="3 27" dependenciesKind="dependent dependent"/>
+      <Unknown index="64" dependencies="4 27 28" dependenciesKind="dependent dependent dependent"/>
+      <Unknown index="65" dependencies="5 29" dependenciesKind="dependent dependent"/>
+      <Unknown index="66" dependencies="6 30" dependenciesKind="dependent dependent"/>
+      <Unknown index="67" dependencies="7 31" dependenciesKind="dependent dependent"/>
+      <Unknown index="68" dependencies="2" dependenciesKind="dependent"/>
+      <Unknown index="69" dependencies="3" dependenciesKind="dependent"/>
+      <Unknown index="70" dependencies="4" dependenciesKind="dependent"/>
+      <Unknown index="71" dependencies="5" dependenciesKind="dependent"/>
+      <Unknown index="72" dependencies="6" dependenciesKind="dependent"/>
+      <Unknown index="73" dependencies="7" dependenciesKind="dependent"/>
+      <Unknown index="74" dependencies="2 26" dependenciesKind="dependent dependent"/>
+      <Unknown index="75" dependencies="3 27" dependenciesKind="dependent dependent"/>
+      <Unknown index="76" dependencies="4 27 28" dependenciesKind="dependent dependent dependent"/>
+      <Unknown index="77" dependencies="5 29" dependenciesKind="dependent dependent"/>
+      <Unknown index="78" dependencies="6 30" dependenciesKind="dependent dependent"/>
+      <Unknown index="79" dependencies="7 31" dependenciesKind="dependent dependent"/>
       <Unknown index="80" dependencies="2 26" dependenciesKind="dependent dependent"/>
       <Unknown index="81" dependencies="3 27" dependenciesKind="dependent dependent"/>
       <Unknown index="82" dependencies="4 27 28" dependenciesKind="dependent dependent dependent"/>
       <Unknown index="83" dependencies="5 29" dependenciesKind="dependent dependent"/>
       <Unknown index="84" dependencies="6 30" dependenciesKind="dependent dependent"/>
       <Unknown index="85" dependencies="7 31" dependenciesKind="dependent dependent"/>
-      <Unknown index="86" dependencies="2 26" dependenciesKind="dependent dependent"/>
-      <Unknown index="87" dependencies="3 27" dependenciesKind="dependent dependent"/>
-      <Unknown index="88" dependencies="4 27 28" dependenciesKind="dependent dependent dependent"/>
-      <Unknown index="89" dependencies="5 29" dependenciesKind="dependent dependent"/>
-      <Unknown index="90" dependencies="6 30" dependenciesKind="dependent dependent"/>
-      <Unknown index="91" dependencies="7 31" dependenciesKind="dependent dependent"/>
-      <Unknown index="92" dependencies="20 21 22 23 24 25" dependenciesKind="dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="93" dependencies="20 21 22 23 24 25" dependenciesKind="dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="94" dependencies="20 21 22 23 24 25" dependenciesKind="dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="95" dependencies="20 21 22 23 24 25" dependenciesKind="dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="96" dependencies="20 21 22 23 24 25" dependenciesKind="dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="97" dependencies="20 21 22 23 24 25" dependenciesKind="dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="98" dependencies="20 21 22 23 24 25 26 27 28 29 30 31" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="99" dependencies="20 21 22 23 24 25 26 27 28 29 30 31" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="100" dependencies="20 21 22 23 24 25 26 27 28 29 30 31" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="86" dependencies="20 21 22 23 24 25" dependenciesKind="dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="87" dependencies="20 21 22 23 24 25" dependenciesKind="dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="88" dependencies="20 21 22 23 24 25" dependenciesKind="dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="89" dependencies="20 21 22 23 24 25" dependenciesKind="dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="90" dependencies="20 21 22 23 24 25" dependenciesKind="dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="91" dependencies="20 21 22 23 24 25" dependenciesKind="dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="92" dependencies="20 21 22 23 24 25 26 27 28 29 30 31" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="93" dependencies="20 21 22 23 24 25 26 27 28 29 30 31" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="94" dependencies="20 21 22 23 24 25 26 27 28 29 30 31" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="95" dependencies="95" dependenciesKind="dependent"/>
+      <Unknown index="96" dependencies="96" dependenciesKind="dependent"/>
+      <Unknown index="97" dependencies="97" dependenciesKind="dependent"/>
+      <Unknown index="98" dependencies="21 22 23 24 25 26 27 28 29 30 31" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="99" dependencies="20 21 22 23 24 25" dependenciesKind="dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="100" dependencies="100" dependenciesKind="dependent"/>
       <Unknown index="101" dependencies="101" dependenciesKind="dependent"/>
-      <Unknown index="102" dependencies="102" dependenciesKind="dependent"/>
-      <Unknown index="103" dependencies="103" dependenciesKind="dependent"/>
-      <Unknown index="104" dependencies="21 22 23 24 25 26 27 28 29 30 31" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="105" dependencies="20 21 22 23 24 25" dependenciesKind="dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="106" dependencies="106" dependenciesKind="dependent"/>
-      <Unknown index="107" dependencies="107" dependenciesKind="dependent"/>
     </Outputs>
     <Derivatives>
       <Unknown index="26" dependencies="26" dependenciesKind="dependent"/>
@@ -1111,11 +1087,11 @@
       <Unknown index="35" dependencies="2 3 4 5 6 7 8 9 10 11 12 13 20 21 22 23 24 25 26 27 28 29 30 31" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
       <Unknown index="36" dependencies="2 3 4 5 6 7 8 9 10 11 12 13 20 21 22 23 24 25 26 27 28 29 30 31" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
       <Unknown index="37" dependencies="2 3 4 5 6 7 8 9 10 11 12 13 20 21 22 23 24 25 26 27 28 29 30 31" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="108" dependencies="2 3 4 5 6 7 26 27 28 29 30 31" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="109" dependencies="8 9 10 11 12 13 26 27 28 29 30 31" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="110" dependencies="20 21 22 23 24 25 26 27 28 29 30 31" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="111" dependencies="2 3 4 5 6 7 26 27 28 29 30 31" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="112" dependencies="2 3 4 5 6 7" dependenciesKind="dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="102" dependencies="2 3 4 5 6 7 26 27 28 29 30 31" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="103" dependencies="8 9 10 11 12 13 26 27 28 29 30 31" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="104" dependencies="20 21 22 23 24 25 26 27 28 29 30 31" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="105" dependencies="2 3 4 5 6 7 26 27 28 29 30 31" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="106" dependencies="2 3 4 5 6 7" dependenciesKind="dependent dependent dependent dependent dependent dependent"/>
     </Derivatives>
     <InitialUnknowns>
       <Unknown index="14"/>
@@ -1124,18 +1100,18 @@
       <Unknown index="17"/>
       <Unknown index="18"/>
       <Unknown index="19"/>
-      <Unknown index="20" dependencies="297" dependenciesKind="dependent"/>
-      <Unknown index="21" dependencies="298" dependenciesKind="dependent"/>
-      <Unknown index="22" dependencies="299" dependenciesKind="dependent"/>
-      <Unknown index="23" dependencies="300" dependenciesKind="dependent"/>
-      <Unknown index="24" dependencies="301" dependenciesKind="dependent"/>
-      <Unknown index="25" dependencies="302" dependenciesKind="dependent"/>
-      <Unknown index="26" dependencies="303" dependenciesKind="dependent"/>
-      <Unknown index="27" dependencies="304" dependenciesKind="dependent"/>
-      <Unknown index="28" dependencies="305" dependenciesKind="dependent"/>
-      <Unknown index="29" dependencies="306" dependenciesKind="dependent"/>
-      <Unknown index="30" dependencies="307" dependenciesKind="dependent"/>
-      <Unknown index="31" dependencies="308" dependenciesKind="dependent"/>
+      <Unknown index="20" dependencies="291" dependenciesKind="dependent"/>
+      <Unknown index="21" dependencies="292" dependenciesKind="dependent"/>
+      <Unknown index="22" dependencies="293" dependenciesKind="dependent"/>
+      <Unknown index="23" dependencies="294" dependenciesKind="dependent"/>
+      <Unknown index="24" dependencies="295" dependenciesKind="dependent"/>
+      <Unknown index="25" dependencies="296" dependenciesKind="dependent"/>
+      <Unknown index="26" dependencies="297" dependenciesKind="dependent"/>
+      <Unknown index="27" dependencies="298" dependenciesKind="dependent"/>
+      <Unknown index="28" dependencies="299" dependenciesKind="dependent"/>
+      <Unknown index="29" dependencies="300" dependenciesKind="dependent"/>
+      <Unknown index="30" dependencies="301" dependenciesKind="dependent"/>
+      <Unknown index="31" dependencies="302" dependenciesKind="dependent"/>
       <Unknown index="32"/>
       <Unknown index="33"/>
       <Unknown index="34"/>
@@ -1211,12 +1187,6 @@
       <Unknown index="104"/>
       <Unknown index="105"/>
       <Unknown index="106"/>
-      <Unknown index="107"/>
-      <Unknown index="108"/>
-      <Unknown index="109"/>
-      <Unknown index="110"/>
-      <Unknown index="111"/>
-      <Unknown index="112"/>
     </InitialUnknowns>
   </ModelStructure>
 </fmiModelDescription>

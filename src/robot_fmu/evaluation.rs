@@ -18,7 +18,6 @@ use am100ib::sim::{Rate, State};
 pub struct DriveOutputs {
     pub joint_acceleration: Vec6,
     pub joint_torque: Vec6,
-    pub joint_power: Vec6,
     pub motor_torque: Vec6,
     pub motor_angle: Vec6,
     pub motor_speed: Vec6,
@@ -34,7 +33,6 @@ impl DriveOutputs {
         DriveOutputs {
             joint_acceleration: n,
             joint_torque: n,
-            joint_power: n,
             motor_torque: n,
             motor_angle: n,
             motor_speed: n,
@@ -84,7 +82,6 @@ am100ib::cpu::multiversion! {
         DriveOutputs {
             joint_acceleration: physical_to_controller(&e.a),
             joint_torque: e.member_torque,
-            joint_power: e.member_torque.component_mul(&state.v),
             motor_torque: e.member_torque.component_div(&ratio),
             motor_angle: state.q.component_mul(&ratio),
             motor_speed: e.drive.motor_speed,

@@ -154,7 +154,7 @@ impl States {
 const ENERGY_NOMINAL: f64 = 100.0;
 
 /// Every computed output, in value-reference order.
-pub static OUTPUTS: [Output; 26] = [
+pub static OUTPUTS: [Output; 25] = [
     Output {
         vr: VR_JOINT_ACCELERATION,
         name: "joint[{i}].acceleration",
@@ -174,16 +174,6 @@ pub static OUTPUTS: [Output; 26] = [
         states: States::Motion,
         derivative_of: None,
         value: Value::Drive(|o| &o.joint_torque),
-    },
-    Output {
-        vr: VR_JOINT_POWER,
-        name: "joint[{i}].power",
-        unit: u::POWER,
-        description: "mechanical power the drive transmits to the arm through physical axis {i}{p}: joint[{i}].torque times the physical joint speed",
-        inputs: Inputs::All,
-        states: States::Motion,
-        derivative_of: None,
-        value: Value::Drive(|o| &o.joint_power),
     },
     Output {
         vr: VR_MOTOR_TORQUE,
@@ -568,26 +558,5 @@ mod tests {
     fn outputs_are_in_value_reference_order() {
         // Model exchange packs the integrals in this order, which must be the table's.
         assert!(OUTPUTS.windows(2).all(|w| w[0].vr < w[1].vr));
-    }
-
-    #[test]
-    fn joint_power_is_the_power_on_the_motor_shaft() {
-        use fmi2_export::table::Phase::BeforeInitialization as Before;
-        use fmi2_export::FmuModel;
-        let t = RobotFmu::table();
-        let mut m = RobotFmu::new();
-        for i in 1..=N_JOINTS as u32 {
-            t.set(&mut m, VR_INITIAL_SPEED + i, 0.3 * i as f64, Before).unwrap();
-            t.set(&mut m, VR_DRIVE_TORQUE + i, 2.0, Before).unwrap();
-        }
-        m.values_changed();
-        for i in 1..=N_JOINTS as u32 {
-            let get = |vr: u32| t.get::<f64>(&m, vr + i, Before).unwrap();
-            let (power, torque, speed) = (get(VR_JOINT_POWER), get(VR_MOTOR_TORQUE), get(VR_MOTOR_SPEED));
-            assert!(
-                power != 0.0 && (power - torque * speed).abs() <= 1e-12 * power.abs(),
-                "J{i}: {power} vs {torque} * {speed}"
-            );
-        }
     }
 }

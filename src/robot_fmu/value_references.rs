@@ -5,7 +5,7 @@
 //! | 0 | `time` |
 //! | 101.., 111.. | inputs `drive[i].torque`, `drive[i].friction` |
 //! | 121.. | `drive[i].saturated` (Boolean) |
-//! | 201.., 211.., 221.., 231.., 241.. | `joint[i].angle`, `.speed`, `.acceleration`, `.torque`, `.power` |
+//! | 201.., 211.., 221.., 231.. | `joint[i].angle`, `.speed`, `.acceleration`, `.torque` |
 //! | 301.., 311.., 321.., 331.. | `motor[i].torque`, `.angle`, `.speed`, `.power` |
 //! | 341.., 351.., 361.. | `motor[i].current`, `.voltage`, `.electricalPower` |
 //! | 400..408 | `tcp.x/y/z`, `tcp.w/p/r`, `tcp.vx/vy/vz` |
@@ -24,7 +24,6 @@ pub const VR_DRIVE_FRICTION: u32 = 110;
 pub const VR_DRIVE_SATURATED: u32 = 120;
 pub const VR_JOINT_ACCELERATION: u32 = 220;
 pub const VR_JOINT_TORQUE: u32 = 230;
-pub const VR_JOINT_POWER: u32 = 240;
 pub const VR_MOTOR_TORQUE: u32 = 300;
 pub const VR_MOTOR_ANGLE: u32 = 310;
 pub const VR_MOTOR_SPEED: u32 = 320;

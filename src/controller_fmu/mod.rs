@@ -164,7 +164,7 @@ fn check_bandwidth(hz: f64) -> Result<(), String> {
 /// Every output, computed together once per change so that `fmi2GetReal` only reads.
 #[derive(Debug, Clone, Copy, PartialEq)]
 struct Outputs {
-    torque: Vec6,
+    drive_torque: Vec6,
     reference_angle: Vec6,
     reference_speed: Vec6,
     tracking_error: Vec6,
@@ -173,7 +173,7 @@ struct Outputs {
 impl Outputs {
     const NAN: Outputs = {
         let n = Vec6::new(f64::NAN, f64::NAN, f64::NAN, f64::NAN, f64::NAN, f64::NAN);
-        Outputs { torque: n, reference_angle: n, reference_speed: n, tracking_error: n }
+        Outputs { drive_torque: n, reference_angle: n, reference_speed: n, tracking_error: n }
     };
 }
 
@@ -185,8 +185,9 @@ pub struct ControllerFmu {
     controller: Option<SampledController>,
     /// The controller's data: what it knows of the robot, and its torque.
     loop_state: LoopState,
-    angle: Vec6,
-    speed: Vec6,
+    /// The measurement as set (`joint[i].angle`, `joint[i].speed`; controller angles).
+    joint_angle: Vec6,
+    joint_speed: Vec6,
     /// The external reference inputs, and the time they were set at.
     external: External,
     external_time: f64,
@@ -228,10 +229,10 @@ impl ControllerFmu {
             Some(c) => {
                 let reference = self.reference(c, self.time);
                 Outputs {
-                    torque: self.loop_state.torque,
+                    drive_torque: self.loop_state.torque,
                     reference_angle: reference.0,
                     reference_speed: reference.1,
-                    tracking_error: reference.0 - self.angle,
+                    tracking_error: reference.0 - self.joint_angle,
                 }
             }
         };
@@ -267,8 +268,9 @@ joint angles and speeds in, driving torque of each motor out. With reference.sou
         let d = Settings::default();
         t.independent("time", VR_TIME).unit(u::TIME).description("simulation time").computed(|m: &Self| m.time);
 
-        // Parameters first: the FMU state holds them in this order. The robot's parameters,
-        // declared as in the robot FMU.
+        // The FMU state holds the parameters, then the inputs, each in declaration order
+        // here, then the internal fields: reordering needs STATE_FORMAT_VERSION bumped. The
+        // robot's parameters, declared as in the robot FMU.
         parameters::declare(&mut t, |m: &Self| &m.settings.robot, |m: &mut Self| &mut m.settings.robot);
         t.parameter("trajectory.experiment", VR_EXPERIMENT)
             .description(format!(
@@ -350,13 +352,13 @@ outputs at the step's end)")
             .unit(u::ANGLE)
             .description_per_axis(|i| format!("measured angle of J{i}{} (the robot's joint[{i}].angle)", j3_note(i)))
             .start(0.0)
-            .stored_axis(axis_place!(|m: Self, i| m.angle[i]));
+            .stored_axis(axis_place!(|m: Self, i| m.joint_angle[i]));
         t.input("joint[{i}].speed", VR_JOINT_SPEED)
             .axes(6)
             .unit(u::ANGULAR_VELOCITY)
             .description_per_axis(|i| format!("measured speed of J{i}{} (the robot's joint[{i}].speed)", j3_note(i)))
             .start(0.0)
-            .stored_axis(axis_place!(|m: Self, i| m.speed[i]));
+            .stored_axis(axis_place!(|m: Self, i| m.joint_speed[i]));
         external::declare_inputs(&mut t, |m: &Self| &m.external, |m: &mut Self| &mut m.external);
 
         // Outputs.
@@ -370,7 +372,7 @@ outputs at the step's end)")
             .unit(u::TORQUE)
             .description_per_axis(|i| format!("driving torque for motor shaft {i} (the robot's drive[{i}].torque): inverse dynamics at the reference (rotor inertia included) through the gear, plus the friction model at the reference speed, plus PD feedback on the measured angles and speeds when they are set, after a step on the state predicted for the step's end (for a Jacobi master; control.prediction); within the drive's peak torque drive[{i}].peakTorque"))
             .depends_on(inputs)
-            .computed_axis(|m: &Self, i| m.outputs.torque[i]);
+            .computed_axis(|m: &Self, i| m.outputs.drive_torque[i]);
         t.output("reference[{i}].angle", VR_REFERENCE_ANGLE)
             .axes(6)
             .unit(u::ANGLE)
@@ -417,8 +419,8 @@ outputs at the step's end)")
             settings: Settings::default(),
             controller: None,
             loop_state: NO_LOOP,
-            angle: Vec6::zeros(),
-            speed: Vec6::zeros(),
+            joint_angle: Vec6::zeros(),
+            joint_speed: Vec6::zeros(),
             external: External::default(),
             external_time: 0.0,
             start_time: 0.0,
@@ -436,7 +438,7 @@ outputs at the step's end)")
         if self.initialized {
             if let Some(c) = &self.controller {
                 let reference = self.reference(c, self.time);
-                c.measure_against(&mut self.loop_state, &self.angle, &self.speed, &reference);
+                c.measure_against(&mut self.loop_state, &self.joint_angle, &self.joint_speed, &reference);
             }
             self.refresh_outputs();
         } else {
@@ -616,7 +618,7 @@ mod tests {
         streamed.values_changed();
         streamed.set_start_time(0.0);
         streamed.exit_initialization().unwrap();
-        assert_eq!(streamed.outputs.torque, built_in.outputs.torque, "the start-up torque");
+        assert_eq!(streamed.outputs.drive_torque, built_in.outputs.drive_torque, "the start-up torque");
         let mut worst_after_step: f64 = 0.0;
         for k in 0..2100 {
             // The controller's clock, as a master's: the sum of the steps.
@@ -636,11 +638,12 @@ mod tests {
                 }
                 m.values_changed();
             }
-            assert_eq!(streamed.outputs.torque, built_in.outputs.torque, "after the inputs at t = {time}");
+            assert_eq!(streamed.outputs.drive_torque, built_in.outputs.drive_torque, "after the inputs at t = {time}");
             assert_eq!(streamed.outputs.reference_angle, built_in.outputs.reference_angle);
             built_in.do_step(time, h);
             streamed.do_step(time, h);
-            worst_after_step = worst_after_step.max((streamed.outputs.torque - built_in.outputs.torque).amax());
+            worst_after_step =
+                worst_after_step.max((streamed.outputs.drive_torque - built_in.outputs.drive_torque).amax());
         }
         // The carried-on reference misses jerk * h^3 / 6 in angle and jerk * h^2 / 2 in
         // speed: a few mN.m through the gains at the peak jerk of experiment 1.

@@ -46,24 +46,19 @@
 
 pub mod external;
 mod model_exchange;
+mod settings;
 
-use crate::parameters::{self, check_inertia_matrix, DEFAULT_SOLVER_STEP};
+use crate::parameters;
 use crate::shared_variables::{j3_note, VR_DRIVE_TORQUE, VR_JOINT_ANGLE, VR_JOINT_SPEED, VR_TIME};
 use crate::units as u;
-use am100ib::control::{experiment, max_speeds, DEFAULT_BANDWIDTH_HZ};
-use am100ib::control::{
-    ComputedTorque, Controller, Gains, LoopState, Predictor, Reference, SampledController, Trajectory, EXPERIMENT_COUNT,
-};
-use am100ib::robot::{RobotParams, Vec6, N_JOINTS};
-use external::{External, SOURCE_EXTERNAL, SOURCE_TRAJECTORY};
+use am100ib::control::{LoopState, Reference, SampledController, EXPERIMENT_COUNT};
+use am100ib::robot::{Vec6, N_JOINTS};
+use external::{External, SOURCE_EXTERNAL};
 use fmi2_export::table::Table;
 use fmi2_export::{axis_place, place};
 use fmi2_export::{FmuModel, ModelError, ModelExchangeInfo, StepOutcome};
-
-/// Defaults of the trajectory parameters: the dwells of `tests/physics/experiments.rs`.
-pub const DEFAULT_EXPERIMENT: i32 = 1;
-pub const DEFAULT_DWELL_BEFORE: f64 = 0.1;
-pub const DEFAULT_DWELL_AFTER: f64 = 0.5;
+use settings::Settings;
+pub use settings::{DEFAULT_DWELL_AFTER, DEFAULT_DWELL_BEFORE, DEFAULT_EXPERIMENT};
 
 const VR_REFERENCE_ANGLE: u32 = 300;
 const VR_REFERENCE_SPEED: u32 = 310;
@@ -82,84 +77,11 @@ const VR_BANDWIDTH: u32 = 3030;
 const VR_PREDICTION: u32 = 3031;
 const VR_DURATION: u32 = 3100;
 
-/// The parameters as set.
-#[derive(Debug, Clone, PartialEq)]
-struct Settings {
-    /// 1..=11: the paper's experiment; 0: `start` to `stop`.
-    experiment: i32,
-    start: Vec6,
-    stop: Vec6,
-    override_fraction: f64,
-    dwell_before: f64,
-    dwell_after: f64,
-    bandwidth: f64,
-    /// `control.prediction`: after a step, the law on the state predicted for its end (a
-    /// Jacobi master's torque) or on the last measurement (all a sequential master needs).
-    prediction: bool,
-    /// `reference.source`: the built-in trajectory or the external reference inputs.
-    reference_source: i32,
-    /// The robot's parameters as set: the controller's model of the robot.
-    robot: RobotParams,
-}
-
-impl Default for Settings {
-    fn default() -> Self {
-        let (start, stop) = experiment(DEFAULT_EXPERIMENT as usize).expect("experiment 1 exists");
-        Settings {
-            experiment: DEFAULT_EXPERIMENT,
-            start,
-            stop,
-            override_fraction: 1.0,
-            dwell_before: DEFAULT_DWELL_BEFORE,
-            dwell_after: DEFAULT_DWELL_AFTER,
-            bandwidth: DEFAULT_BANDWIDTH_HZ,
-            prediction: true,
-            reference_source: SOURCE_TRAJECTORY,
-            robot: RobotParams::default(),
-        }
-    }
-}
-
-impl Settings {
-    /// The controller these settings describe, its robot model built from the robot's
-    /// parameters as set: refuses what the robot FMU refuses of them (with its messages) and
-    /// poses outside the joint limits.
-    fn controller(&self) -> Result<SampledController, String> {
-        let params = &self.robot;
-        params.validate().map_err(|e| e.to_string())?;
-        let speeds = max_speeds(params);
-        let (o, b, a) = (self.override_fraction, self.dwell_before, self.dwell_after);
-        let trajectory = match self.experiment {
-            0 => Trajectory::new(self.start, self.stop, speeds, o, b, a),
-            no => Trajectory::experiment(no as usize, speeds, o, b, a),
-        }
-        .map_err(|e| e.to_string())?;
-        trajectory.check_limits(params).map_err(|e| e.to_string())?;
-        check_bandwidth(self.bandwidth)?;
-        let predictor = Predictor::new(params, DEFAULT_SOLVER_STEP).map_err(|e| e.to_string())?;
-        check_inertia_matrix(predictor.system(), trajectory.start())?;
-        let law = ComputedTorque::new(params, Gains::critically_damped(self.bandwidth))
-            .and_then(|law| law.with_limits(params.drive_limits))
-            .map_err(|e| e.to_string())?;
-        // Between communication points it predicts with the same model, integrated at the
-        // robot's default solver step (unless told not to: the model is still checked).
-        Ok(SampledController::new(Controller { trajectory, law }, self.prediction.then_some(predictor)))
-    }
-}
-
 /// A loop state for while there is no controller (invalid settings before initialization).
 const NO_LOOP: LoopState = {
     let z = Vec6::new(0.0, 0.0, 0.0, 0.0, 0.0, 0.0);
     LoopState { start_time: 0.0, time: 0.0, angle: z, speed: z, held: z, torque: z }
 };
-
-fn check_bandwidth(hz: f64) -> Result<(), String> {
-    if hz.is_finite() && hz > 0.0 {
-        Ok(())
-    } else {
-        Err(format!("control.bandwidth is {hz} Hz: it must be finite and > 0"))
-    }
-}
 
 /// Every output, computed together once per change so that `fmi2GetReal` only reads.
 #[derive(Debug, Clone, Copy, PartialEq)]

@@ -85,7 +85,7 @@ macro_rules! state_field {
 pub enum Inputs {
     /// None: the state alone.
     None,
-    /// Its own axis's driving torque (a block).
+    /// Its own axis's driving torque (a block's only: a single output has no axis).
     OwnTorque,
     /// The six driving torques.
     Torques,
@@ -125,9 +125,9 @@ pub enum States {
     /// The angles of J2 to J6 and every speed: the inertia does not change with J1, the
     /// first axis.
     InertiaAndSpeeds,
-    /// Its physical axis angle (J3: the J2 and J3 controller angles).
+    /// Its physical axis angle (J3: the J2 and J3 controller angles; a block's only).
     PhysicalAngle,
-    /// Its physical axis speed (J3: the J2 and J3 controller speeds).
+    /// Its physical axis speed (J3: the J2 and J3 controller speeds; a block's only).
     PhysicalSpeed,
 }
 

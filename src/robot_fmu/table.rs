@@ -9,7 +9,7 @@ use super::value_references::*;
 use crate::parameters::{self, DEFAULT_SOLVER_STEP};
 use crate::shared_variables::j3_note_with_physical as j3_note;
 use crate::units as u;
-use am100ib::robot::N_JOINTS;
+use am100ib::robot::{physical_to_controller, N_JOINTS};
 use fmi2_export::table::{Place, Table};
 use fmi2_export::variables::Variability;
 use fmi2_export::{axis_place, place};
@@ -75,7 +75,7 @@ pub fn table() -> Table<RobotFmu> {
         .initial_depends_on_per_axis(|i| vec![VR_INITIAL_ANGLE + i])
         .not_settable_hint("the start angle is the parameter joint[{i}].initialAngle")
         .depends_on_states_per_axis(|i| vec![VR_JOINT_ANGLE + i])
-        .computed_axis(|m: &RobotFmu, i| am100ib::robot::physical_to_controller(&m.state.q)[i]);
+        .computed_axis(|m: &RobotFmu, i| physical_to_controller(&m.state.q)[i]);
     t.output("joint[{i}].speed", VR_JOINT_SPEED)
         .axes(6)
         .unit(u::ANGULAR_VELOCITY)
@@ -85,7 +85,7 @@ pub fn table() -> Table<RobotFmu> {
         .initial_depends_on_per_axis(|i| vec![VR_INITIAL_SPEED + i])
         .not_settable_hint("the start speed is the parameter joint[{i}].initialSpeed")
         .depends_on_states_per_axis(|i| vec![VR_JOINT_SPEED + i])
-        .computed_axis(|m: &RobotFmu, i| am100ib::robot::physical_to_controller(&m.state.v)[i]);
+        .computed_axis(|m: &RobotFmu, i| physical_to_controller(&m.state.v)[i]);
 
     // Inputs.
     t.input("drive[{i}].torque", VR_DRIVE_TORQUE)

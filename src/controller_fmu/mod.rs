@@ -484,9 +484,9 @@ mod tests {
                     t.set(&mut m, VR_JOINT_SPEED + 1 + i as u32, reference.1[i], Before).unwrap();
                 }
                 m.values_changed();
-                measured.push(m.outputs.torque);
+                measured.push(m.outputs.drive_torque);
                 m.do_step(time, 1e-3);
-                after_step.push(m.outputs.torque);
+                after_step.push(m.outputs.drive_torque);
             }
             (measured, after_step)
         };

@@ -19,8 +19,7 @@
 //! | 1+8+1+8+1+8 | layer: state code, start time, stop-time flag, stop time, experiment-set flag, last successful time |
 //! | rest | the model: its table's stored values and internal fields ([`Table::serialize`]) |
 
-use super::guid::fnv1a_128;
-use super::instance::LayerState;
+use super::layer_state::LayerState;
 use super::model::{FmuModel, ModelError};
 use super::state_machine::State;
 use super::table::{RestoreError, Table};
@@ -38,11 +37,6 @@ pub struct Snapshot<M: FmuModel> {
     tag: u128,
     pub model: M,
     pub layer: LayerState,
-}
-
-/// The tag of the snapshots of the FMU with this GUID.
-pub fn snapshot_tag(guid: &str) -> u128 {
-    fnv1a_128(guid.as_bytes()) ^ 0x5354_4154_4500_0000_0000_0000_0000_0000
 }
 
 impl<M: FmuModel> Snapshot<M> {

@@ -6,7 +6,8 @@
 //! modelDescription generator writes it. The hash is 128-bit FNV-1a over a
 //! length-prefixed, tagged encoding of the model identifier, the model's
 //! version (`FmuModel::VERSION`) and every field of every variable (the encoding is independent of
-//! `Debug` output and of enum discriminant layout).
+//! `Debug` output and of enum discriminant layout). The tag of the FMU-state snapshots
+//! ([`snapshot_tag`]) is derived from it too.
 
 use super::model::{FmuModel, ModelExchangeInfo};
 use crate::variables::{Causality, Initial, Start, Unit, VarType, Variability, Variable};
@@ -181,6 +182,12 @@ impl Encoder {
             }
         }
     }
+}
+
+/// The tag of the FMU-state snapshots of the FMU with this GUID (the first field of a
+/// [`Snapshot`](crate::Snapshot), by which a state of another FMU is refused).
+pub fn snapshot_tag(guid: &str) -> u128 {
+    fnv1a_128(guid.as_bytes()) ^ 0x5354_4154_4500_0000_0000_0000_0000_0000
 }
 
 #[cfg(test)]

@@ -11,37 +11,14 @@
 use std::fmt::Display;
 use std::path::{Path, PathBuf};
 
-use super::fmu_state::snapshot_tag;
+use super::guid::snapshot_tag;
+use super::layer_state::LayerState;
 use super::logging::{Category, Logger};
 use super::model::{FmuModel, StepOutcome};
 use super::state_machine::{Call, Interface, State};
 use super::table::{Declared, GetSet, Kind, Phase, Table};
 use super::types::{fmi2Boolean, fmi2Integer, fmi2Real, fmi2Status};
 use crate::variables::{VarType, Variable};
-
-/// The FMI-layer part of an instance that an FMU state snapshot also holds.
-#[derive(Debug, Clone, Copy, PartialEq)]
-pub struct LayerState {
-    pub state: State,
-    pub start_time: f64,
-    pub stop_time: Option<f64>,
-    /// `fmi2SetupExperiment` was called since instantiation / reset.
-    pub experiment_set: bool,
-    /// Time of the last completed step (`fmi2LastSuccessfulTime`).
-    pub last_successful_time: f64,
-}
-
-impl LayerState {
-    pub fn fresh() -> LayerState {
-        LayerState {
-            state: State::Instantiated,
-            start_time: 0.0,
-            stop_time: None,
-            experiment_set: false,
-            last_successful_time: 0.0,
-        }
-    }
-}
 
 /// An FMU instance, boxed behind `fmi2Component`.
 pub struct Instance<M: FmuModel> {

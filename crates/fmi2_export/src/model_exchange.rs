@@ -8,39 +8,14 @@
 //! (`state_machine`); `fmi2ExitInitializationMode` enters Event Mode.
 #![allow(clippy::missing_safety_doc)]
 
-use super::api::{enter, slice, slice_mut};
+pub use super::continuous_states::{continuous_states, ContinuousState};
+use super::entry::{enter, slice, slice_mut};
 use super::instance::Instance;
 use super::model::{ModelExchange, StepEvent};
 use super::state_machine::{Call, State};
 use super::types::*;
-use crate::variables::Variable;
 
 use fmi2Status::fmi2OK;
-
-/// One continuous state: its variable, its derivative's, and its nominal.
-#[derive(Debug, Clone, Copy, PartialEq)]
-pub struct ContinuousState {
-    pub state: u32,
-    pub derivative: u32,
-    pub nominal: f64,
-}
-
-/// The continuous states a table declares, in vector order (the order of
-/// `<ModelStructure>/<Derivatives>`): every variable with
-/// [`Variable::derivative_of`], by value reference, standing for the state it is the
-/// derivative of. The nominal is the state variable's (1 when it has none).
-pub fn continuous_states(variables: &[Variable]) -> Vec<ContinuousState> {
-    let mut derivatives: Vec<&Variable> = variables.iter().filter(|v| v.derivative_of.is_some()).collect();
-    derivatives.sort_by_key(|v| v.value_reference);
-    derivatives
-        .into_iter()
-        .map(|d| {
-            let state = d.derivative_of.expect("filtered");
-            let nominal = variables.iter().find(|v| v.value_reference == state).and_then(|v| v.nominal).unwrap_or(1.0);
-            ContinuousState { state, derivative: d.value_reference, nominal }
-        })
-        .collect()
-}
 
 impl<M: ModelExchange> Instance<M> {
     fn state_count(&self) -> usize {

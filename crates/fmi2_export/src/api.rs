@@ -25,10 +25,11 @@ use super::continuous_states::continuous_states;
 use super::entry::{enter, slice, slice_mut};
 use super::fmu_state::Snapshot;
 use super::guid::guid_of_interfaces;
-use super::instance::{BooleanScalar, Instance, IntegerScalar, RealScalar, Scalar};
+use super::instance::Instance;
 use super::logging::{Category, Logger};
 use super::model::FmuModel;
 use super::resource::path_from_file_uri;
+use super::scalar::Scalar;
 use super::state_machine::{Call, Interface, State};
 use super::types::*;
 
@@ -238,12 +239,12 @@ pub unsafe fn reset<M: FmuModel>(c: fmi2Component) -> fmi2Status {
 // ---------------------------------------------------------------------------
 // Getting and setting variables
 
-unsafe fn get_scalars<M: FmuModel, S: Scalar<M>>(
+unsafe fn get_scalars<M: FmuModel, T: Scalar>(
     c: fmi2Component,
     call: Call,
     vr: *const fmi2ValueReference,
     nvr: usize,
-    value: *mut S::C,
+    value: *mut T::C,
 ) -> fmi2Status {
     enter::<M>(
         c,
@@ -254,17 +255,17 @@ unsafe fn get_scalars<M: FmuModel, S: Scalar<M>>(
             let Some(out) = slice_mut(value, nvr) else {
                 return inst.fail(call, format_args!("value is NULL (nvr = {nvr})"));
             };
-            inst.get_values::<S>(call, vrs, out)
+            inst.get_values::<T>(call, vrs, out)
         },
     )
 }
 
-unsafe fn set_scalars<M: FmuModel, S: Scalar<M>>(
+unsafe fn set_scalars<M: FmuModel, T: Scalar>(
     c: fmi2Component,
     call: Call,
     vr: *const fmi2ValueReference,
     nvr: usize,
-    value: *const S::C,
+    value: *const T::C,
 ) -> fmi2Status {
     enter::<M>(
         c,
@@ -275,7 +276,7 @@ unsafe fn set_scalars<M: FmuModel, S: Scalar<M>>(
             let Some(values) = slice(value, nvr) else {
                 return inst.fail(call, format_args!("value is NULL (nvr = {nvr})"));
             };
-            inst.set_values::<S>(call, vrs, values)
+            inst.set_values::<T>(call, vrs, values)
         },
     )
 }
@@ -286,7 +287,7 @@ pub unsafe fn get_real<M: FmuModel>(
     nvr: usize,
     value: *mut fmi2Real,
 ) -> fmi2Status {
-    get_scalars::<M, RealScalar>(c, Call::GetReal, vr, nvr, value)
+    get_scalars::<M, f64>(c, Call::GetReal, vr, nvr, value)
 }
 
 pub unsafe fn get_integer<M: FmuModel>(
@@ -295,7 +296,7 @@ pub unsafe fn get_integer<M: FmuModel>(
     nvr: usize,
     value: *mut fmi2Integer,
 ) -> fmi2Status {
-    get_scalars::<M, IntegerScalar>(c, Call::GetInteger, vr, nvr, value)
+    get_scalars::<M, i32>(c, Call::GetInteger, vr, nvr, value)
 }
 
 pub unsafe fn get_boolean<M: FmuModel>(
@@ -304,7 +305,7 @@ pub unsafe fn get_boolean<M: FmuModel>(
     nvr: usize,
     value: *mut fmi2Boolean,
 ) -> fmi2Status {
-    get_scalars::<M, BooleanScalar>(c, Call::GetBoolean, vr, nvr, value)
+    get_scalars::<M, bool>(c, Call::GetBoolean, vr, nvr, value)
 }
 
 pub unsafe fn set_real<M: FmuModel>(
@@ -313,7 +314,7 @@ pub unsafe fn set_real<M: FmuModel>(
     nvr: usize,
     value: *const fmi2Real,
 ) -> fmi2Status {
-    set_scalars::<M, RealScalar>(c, Call::SetReal, vr, nvr, value)
+    set_scalars::<M, f64>(c, Call::SetReal, vr, nvr, value)
 }
 
 pub unsafe fn set_integer<M: FmuModel>(
@@ -322,7 +323,7 @@ pub unsafe fn set_integer<M: FmuModel>(
     nvr: usize,
     value: *const fmi2Integer,
 ) -> fmi2Status {
-    set_scalars::<M, IntegerScalar>(c, Call::SetInteger, vr, nvr, value)
+    set_scalars::<M, i32>(c, Call::SetInteger, vr, nvr, value)
 }
 
 pub unsafe fn set_boolean<M: FmuModel>(
@@ -331,7 +332,7 @@ pub unsafe fn set_boolean<M: FmuModel>(
     nvr: usize,
     value: *const fmi2Boolean,
 ) -> fmi2Status {
-    set_scalars::<M, BooleanScalar>(c, Call::SetBoolean, vr, nvr, value)
+    set_scalars::<M, bool>(c, Call::SetBoolean, vr, nvr, value)
 }
 
 /// There are no String variables: any value reference is unknown.

@@ -5,7 +5,8 @@
 //! For Rust simulations that embed a model, and for tests of a model's equations.
 
 use super::model::{FmuModel, ModelError, StepOutcome};
-use super::table::{GetSet, Phase, Table};
+use super::scalar::Scalar;
+use super::table::{Phase, Table};
 
 /// A model and its variable table.
 pub struct Direct<M: FmuModel> {
@@ -35,7 +36,7 @@ impl<M: FmuModel> Direct<M> {
     }
 
     /// The value of `vr`; `Err` if there is no variable of type `T` there.
-    pub fn get<T: GetSet<M>>(&self, vr: u32) -> Result<T, ModelError> {
+    pub fn get<T: Scalar>(&self, vr: u32) -> Result<T, ModelError> {
         self.table.get(&self.model, vr, self.phase).ok_or_else(|| ModelError(format!("no {:?} variable {vr}", T::TYPE)))
     }
 
@@ -44,14 +45,14 @@ impl<M: FmuModel> Direct<M> {
     }
 
     /// Set `values` (checked all before any is written, as `fmi2Set*`), then tell the model.
-    pub fn set<T: GetSet<M>>(&mut self, values: &[(u32, T)]) -> Result<(), ModelError> {
-        for &(vr, value) in values {
-            let row = self.table.lookup(vr).ok_or_else(|| ModelError(format!("unknown value reference {vr}")))?;
-            T::check(row, value).map_err(|e| ModelError(e.to_string()))?;
+    pub fn set<T: Scalar>(&mut self, values: &[(u32, T)]) -> Result<(), ModelError> {
+        for (vr, value) in values {
+            let row = self.table.lookup(*vr).ok_or_else(|| ModelError(format!("unknown value reference {vr}")))?;
+            row.check(value).map_err(|e| ModelError(e.to_string()))?;
         }
-        for &(vr, value) in values {
-            let row = self.table.lookup(vr).expect("checked above");
-            T::write(row, &mut self.model, self.phase, value).map_err(|e| ModelError(e.to_string()))?;
+        for (vr, value) in values {
+            let row = self.table.lookup(*vr).expect("checked above");
+            row.write(&mut self.model, self.phase, value.clone()).map_err(|e| ModelError(e.to_string()))?;
         }
         self.model.values_changed();
         self.model.report(&mut |_| {}); // no logger here

@@ -15,9 +15,10 @@ use super::guid::snapshot_tag;
 use super::layer_state::LayerState;
 use super::logging::{Category, Logger};
 use super::model::{FmuModel, StepOutcome};
+use super::scalar::Scalar;
 use super::state_machine::{Call, Interface, State};
-use super::table::{Declared, GetSet, Kind, Phase, Table};
-use super::types::{fmi2Boolean, fmi2Integer, fmi2Real, fmi2Status};
+use super::table::{Declared, Phase, Table};
+use super::types::fmi2Status;
 use crate::variables::{VarType, Variable};
 
 /// An FMU instance, boxed behind `fmi2Component`.
@@ -210,12 +211,12 @@ impl<M: FmuModel> Instance<M> {
     }
 
     /// `fmi2Get{Real,Integer,Boolean}` on checked slices (`vrs.len() == out.len()`).
-    pub fn get_values<S: Scalar<M>>(&mut self, call: Call, vrs: &[u32], out: &mut [S::C]) -> fmi2Status {
+    pub fn get_values<T: Scalar>(&mut self, call: Call, vrs: &[u32], out: &mut [T::C]) -> fmi2Status {
         let phase = self.phase();
         for (&vr, slot) in vrs.iter().zip(out.iter_mut()) {
-            let value = self.row_of_type(vr, S::R::TYPE).map(|row| S::R::get(row, &self.model, phase));
+            let value = self.row_of_type(vr, T::TYPE).map(|row| row.get::<T>(&self.model, phase));
             match value {
-                Ok(Some(v)) => *slot = S::to_c(v),
+                Ok(Some(v)) => *slot = v.to_c(),
                 Ok(None) => unreachable!("the row's type was checked"),
                 Err(msg) => return self.fail(call, msg),
             }
@@ -225,11 +226,10 @@ impl<M: FmuModel> Instance<M> {
 
     /// `fmi2Set{Real,Integer,Boolean}`: every value reference and every value is
     /// checked before any value is written, so a refused call changes nothing.
-    pub fn set_values<S: Scalar<M>>(&mut self, call: Call, vrs: &[u32], values: &[S::C]) -> fmi2Status {
+    pub fn set_values<T: Scalar>(&mut self, call: Call, vrs: &[u32], values: &[T::C]) -> fmi2Status {
         for (&vr, &value) in vrs.iter().zip(values) {
-            let checked = self
-                .settable_row(vr, S::R::TYPE)
-                .and_then(|row| S::R::check(row, S::from_c(value)).map_err(|e| e.to_string()));
+            let checked =
+                self.settable_row(vr, T::TYPE).and_then(|row| row.check(&T::from_c(value)).map_err(|e| e.to_string()));
             if let Err(msg) = checked {
                 return self.fail(call, msg);
             }
@@ -237,7 +237,7 @@ impl<M: FmuModel> Instance<M> {
         let phase = self.phase();
         for (&vr, &value) in vrs.iter().zip(values) {
             let row = self.table.lookup(vr).expect("checked above");
-            if let Err(msg) = S::R::write(row, &mut self.model, phase, S::from_c(value)) {
+            if let Err(msg) = row.write(&mut self.model, phase, T::from_c(value)) {
                 return self.fatal(call, format_args!("a checked value could not be written: {msg}"));
             }
         }
@@ -366,51 +366,5 @@ impl<M: FmuModel> Instance<M> {
             _ => "unknown fmi2StatusKind",
         };
         self.discard(call, format_args!("status kind {kind} not available: {why}"))
-    }
-}
-
-/// The three FMI scalar types, to write get/set once: the C type of the value arrays and
-/// the Rust type of the table.
-pub trait Scalar<M> {
-    type C: Copy;
-    type R: GetSet<M>;
-    fn from_c(c: Self::C) -> Self::R;
-    fn to_c(r: Self::R) -> Self::C;
-}
-
-pub struct RealScalar;
-pub struct IntegerScalar;
-pub struct BooleanScalar;
-
-impl<M> Scalar<M> for RealScalar {
-    type C = fmi2Real;
-    type R = f64;
-    fn from_c(c: f64) -> f64 {
-        c
-    }
-    fn to_c(r: f64) -> f64 {
-        r
-    }
-}
-
-impl<M> Scalar<M> for IntegerScalar {
-    type C = fmi2Integer;
-    type R = i32;
-    fn from_c(c: i32) -> i32 {
-        c
-    }
-    fn to_c(r: i32) -> i32 {
-        r
-    }
-}
-
-impl<M> Scalar<M> for BooleanScalar {
-    type C = fmi2Boolean;
-    type R = bool;
-    fn from_c(c: fmi2Boolean) -> bool {
-        c != 0
-    }
-    fn to_c(r: bool) -> fmi2Boolean {
-        r as fmi2Boolean
     }
 }

@@ -1,0 +1,73 @@
+//! The variable table of a model: every FMI variable declared once, with its metadata
+//! ([`Variable`]: what the modelDescription, the GUID and the documentation say) and its
+//! binding (where its value lives in the model data `D`).
+//!
+//! From the table alone come `fmi2Get*`/`fmi2Set*` for every type (with the range checks and
+//! refusal messages), the modelDescription, and the FMU state: a state is the value of every
+//! stored variable plus the model's internal fields declared here with [`Table::internal`].
+//!
+//! A declaration is a builder, finished by its binding:
+//!
+//! ```
+//! use fmi2_export::table::{Phase, Table};
+//! use fmi2_export::{axis_place, place};
+//!
+//! #[derive(Clone, Default)]
+//! struct Spring {
+//!     force: f64,
+//!     stiffness: [f64; 6],
+//!     position: [f64; 6],
+//! }
+//!
+//! let mut t = Table::<Spring>::new();
+//! t.input("force", 1).start(0.0).description("applied force").stored(place!(|m: Spring| m.force));
+//! t.parameter("spring[{i}].stiffness", 10)
+//!     .axes(6)
+//!     .min(0.0)
+//!     .start(100.0)
+//!     .description("stiffness of spring {i}")
+//!     .stored_axis(axis_place!(|m: Spring, i| m.stiffness[i]));
+//! t.output("spring[{i}].position", 20)
+//!     .axes(6)
+//!     .description("position of spring {i}")
+//!     .computed_axis(|m: &Spring, i| m.position[i]);
+//! assert_eq!(t.variables().len(), 13);
+//!
+//! let mut m = Spring::default();
+//! t.set(&mut m, 13, 250.0, Phase::BeforeInitialization).unwrap(); // spring[3].stiffness
+//! assert_eq!(m.stiffness[2], 250.0);
+//! let e = t.set(&mut m, 13, -1.0, Phase::BeforeInitialization).unwrap_err().to_string();
+//! assert_eq!(e, "spring[3].stiffness = -1 refused: below its minimum 0; nothing was set");
+//! ```
+//!
+//! Serialization order (the FMU-state layout): the stored values of the parameters, then the
+//! start values of outputs, then the inputs, each group in declaration order; then the internal
+//! fields in declaration order. Every value is 8 bytes (Reals as they are, Integers and Booleans
+//! as an exactly representable f64). Reordering declarations within a group changes the layout:
+//! bump the model's `STATE_FORMAT_VERSION` then.
+//!
+//! The files, each one idea: `place.rs` (where a stored value lives, [`place!`](crate::place!)),
+//! `binding.rs` (a variable's binding by type), `rows.rs` (the [`Table`] and its rows, the
+//! internal fields), `vr_index.rs` (the row of each value reference), `builder.rs` (declaring a
+//! variable, [`Builder`]), `access.rs` (get, check and set through a row, [`Phase`]),
+//! `state.rs` (the FMU-state layout), `errors.rs` ([`SetError`], [`RestoreError`]). The Rust
+//! type of a variable is a [`Scalar`](crate::Scalar).
+
+mod access;
+pub(crate) mod binding;
+mod builder;
+mod errors;
+mod place;
+mod rows;
+mod state;
+mod vr_index;
+
+pub use access::Phase;
+pub use binding::{Binding, Slot};
+pub use builder::Builder;
+pub use errors::{RestoreError, SetError};
+pub use place::{AxisPlace, Place};
+pub use rows::{Declared, Table};
+
+#[cfg(test)]
+mod tests;

@@ -1,0 +1,77 @@
+//! Where a stored value lives in the model data: a [`Place`] (one value) or an [`AxisPlace`]
+//! (the elements of a block), each written once as a path by [`place!`](crate::place!) or
+//! [`axis_place!`](crate::axis_place!), which make the read and the write closure from it.
+
+use std::sync::Arc;
+
+/// Reads a value from the model data.
+pub(crate) type Reader<D, T> = Arc<dyn Fn(&D) -> T + Send + Sync>;
+/// The place of a value in the model data.
+pub(crate) type Writer<D, T> = Arc<dyn Fn(&mut D) -> &mut T + Send + Sync>;
+
+/// A value the model holds as set: read and written in place. Made with [`place!`](crate::place!) (or
+/// [`crate::axis_place!`] for blocks), which writes the path once for both closures.
+pub struct Place<D, T> {
+    pub(crate) read: Reader<D, T>,
+    pub(crate) write: Writer<D, T>,
+}
+
+impl<D, T> Clone for Place<D, T> {
+    fn clone(&self) -> Self {
+        Place { read: Arc::clone(&self.read), write: Arc::clone(&self.write) }
+    }
+}
+
+impl<D, T> Place<D, T> {
+    /// `read` and `write` must reach the same value (use [`place!`](crate::place!)).
+    pub fn new(
+        read: impl Fn(&D) -> T + Send + Sync + 'static,
+        write: impl Fn(&mut D) -> &mut T + Send + Sync + 'static,
+    ) -> Self {
+        Place { read: Arc::new(read), write: Arc::new(write) }
+    }
+}
+
+/// A block's places: `read(data, i)` and `write(data, i)` for `i = 0..n`.
+pub struct AxisPlace<D, T> {
+    read: AxisReader<D, T>,
+    write: AxisWriter<D, T>,
+}
+
+type AxisReader<D, T> = Arc<dyn Fn(&D, usize) -> T + Send + Sync>;
+type AxisWriter<D, T> = Arc<dyn Fn(&mut D, usize) -> &mut T + Send + Sync>;
+
+impl<D: 'static, T: 'static> AxisPlace<D, T> {
+    /// `read` and `write` must reach the same value (use [`crate::axis_place!`]).
+    pub fn new(
+        read: impl Fn(&D, usize) -> T + Send + Sync + 'static,
+        write: impl Fn(&mut D, usize) -> &mut T + Send + Sync + 'static,
+    ) -> Self {
+        AxisPlace { read: Arc::new(read), write: Arc::new(write) }
+    }
+
+    pub(crate) fn at(&self, i: usize) -> Place<D, T> {
+        let (read, write) = (Arc::clone(&self.read), Arc::clone(&self.write));
+        Place { read: Arc::new(move |d: &D| read(d, i)), write: Arc::new(move |d: &mut D| write(d, i)) }
+    }
+}
+
+/// A [`Place`] from one path: `place!(|m: Model| m.inputs.torque)` reads `m.inputs.torque`
+/// and writes `&mut m.inputs.torque`.
+#[macro_export]
+macro_rules! place {
+    (|$m:ident : $model:ty| $($path:tt)+) => {
+        $crate::table::Place::new(move |$m: &$model| $($path)+, move |$m: &mut $model| &mut $($path)+)
+    };
+}
+
+/// An [`AxisPlace`] from one path: `axis_place!(|m: Model, i| m.inputs.torque[i])`.
+#[macro_export]
+macro_rules! axis_place {
+    (|$m:ident : $model:ty, $i:ident| $($path:tt)+) => {
+        $crate::table::AxisPlace::new(
+            move |$m: &$model, $i: usize| $($path)+,
+            move |$m: &mut $model, $i: usize| &mut $($path)+,
+        )
+    };
+}

@@ -1,5 +1,6 @@
 //! The FMI layer and both FMU models through the generic C API, in one test binary: the
-//! layer on a small dummy model (`c_api`), the robot (`robot_fmu_api`, `robot_reliability`,
+//! conformance matrix on the layer's dummy model (`c_api`; its other tests are the layer's own,
+//! crates/fmi2_export/tests/c_api/), the robot (`robot_fmu_api`, `robot_reliability`,
 //! `model_exchange`), the controller (`controller_fmu`, `controller_reliability`), the
 //! conformance matrix walked for each (`support/conformance/`), fuzzing (`fuzz_api`) and
 //! the committed modelDescription (`model_description`). One binary, not one per file:

@@ -30,7 +30,7 @@ use crate::shared_variables::j3_note;
 use crate::units as u;
 use am100ib::control::Reference;
 use am100ib::robot::{Vec6, N_JOINTS};
-use fmi2_export::table::{AxisPlace, Place, Table};
+use fmi2_export::table::{ElementPlace, Place, Table};
 
 pub const VR_SOURCE: u32 = 4000;
 pub const VR_ANGLE: u32 = 4010;
@@ -79,7 +79,7 @@ pub fn declare_source<D: 'static>(t: &mut Table<D>, source: Place<D, i32>) {
 (a jog or a pose stream)",
         )
         .start(SOURCE_TRAJECTORY)
-        .integer_rule(|s| {
+        .rule(|s: i32| {
             if s == SOURCE_TRAJECTORY || s == SOURCE_EXTERNAL {
                 Ok(())
             } else {
@@ -98,7 +98,7 @@ pub fn declare_inputs<D: 'static>(
 ) {
     let note = "; used when reference.source = 1, the reference at the communication point it is set at";
     let field = |read: fn(&External) -> &Vec6, write: fn(&mut External) -> &mut Vec6| {
-        AxisPlace::new(move |m: &D, i| read(external(m))[i], move |m: &mut D, i| &mut write(external_mut(m))[i])
+        ElementPlace::new(move |m: &D, i| read(external(m))[i], move |m: &mut D, i| &mut write(external_mut(m))[i])
     };
     for (vr, what, unit, place) in [
         (VR_ANGLE, "angle", u::ANGLE, field(|e| &e.angle, |e| &mut e.angle)),
@@ -106,11 +106,14 @@ pub fn declare_inputs<D: 'static>(
         (VR_ACCELERATION, "acceleration", u::ANGULAR_ACCELERATION, field(|e| &e.acceleration, |e| &mut e.acceleration)),
     ] {
         t.input(&format!("reference[{{i}}].external.{what}"), vr)
-            .axes(6)
+            .elements(6)
             .unit(unit)
-            .description_per_axis(move |i| format!("external reference {what} of J{i}{}{note}", j3_note(i)))
+            .description_per_element(move |i| {
+                let i = i as u32 + 1;
+                format!("external reference {what} of J{i}{}{note}", j3_note(i))
+            })
             .start(0.0)
-            .stored_axis(place);
+            .stored_per_element(place);
     }
 }
 

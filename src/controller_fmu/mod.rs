@@ -55,7 +55,7 @@ use am100ib::control::{LoopState, Reference, SampledController, EXPERIMENT_COUNT
 use am100ib::robot::{Vec6, N_JOINTS};
 use external::{External, SOURCE_EXTERNAL};
 use fmi2_export::table::Table;
-use fmi2_export::{axis_place, place};
+use fmi2_export::{element_place, place};
 use fmi2_export::{FmuModel, ModelError, ModelExchangeInfo, StepOutcome};
 use settings::Settings;
 pub use settings::{DEFAULT_DWELL_AFTER, DEFAULT_DWELL_BEFORE, DEFAULT_EXPERIMENT};
@@ -199,7 +199,7 @@ joint angles and speeds in, driving torque of each motor out. With reference.sou
                 "the paper's motion experiment 1..{EXPERIMENT_COUNT} (its start and stop angles); 0: from trajectory.start[i] to trajectory.stop[i]"
             ))
             .start(DEFAULT_EXPERIMENT)
-            .integer_rule(|no| {
+            .rule(|no: i32| {
                 if (0..=EXPERIMENT_COUNT as i32).contains(&no) {
                     Ok(())
                 } else {
@@ -209,26 +209,27 @@ joint angles and speeds in, driving torque of each motor out. With reference.sou
             .stored(place!(|m: Self| m.settings.experiment));
         for (vr, what, pose) in [(VR_START, "start", d.start), (VR_STOP, "stop", d.stop)] {
             let place = match what {
-                "start" => axis_place!(|m: Self, i| m.settings.start[i]),
-                _ => axis_place!(|m: Self, i| m.settings.stop[i]),
+                "start" => element_place!(|m: Self, i| m.settings.start[i]),
+                _ => element_place!(|m: Self, i| m.settings.stop[i]),
             };
             t.parameter(&format!("trajectory.{what}[{{i}}]"), vr)
-                .axes(6)
+                .elements(6)
                 .unit(u::ANGLE)
-                .description_per_axis(move |i| {
+                .description_per_element(move |i| {
+                    let i = i as u32 + 1;
                     format!(
                         "{what} angle of J{i}{} when trajectory.experiment = 0 [default: experiment 1's]",
                         j3_note(i)
                     )
                 })
-                .start_per_axis(move |i| pose[i])
-                .stored_axis(place);
+                .start_per_element(move |i| pose[i])
+                .stored_per_element(place);
         }
         t.parameter("trajectory.override", VR_OVERRIDE)
             .description("speed override in (0, 1]: every joint stays within override * its maximum speed joint[i].maxSpeed (1 = 100 %)")
             .start(d.override_fraction)
             .max(1.0)
-            .rule(|x| if x > 0.0 { Ok(()) } else { Err("must be in (0, 1]".into()) })
+            .rule(|x: f64| if x > 0.0 { Ok(()) } else { Err("must be in (0, 1]".into()) })
             .stored(place!(|m: Self| m.settings.override_fraction));
         for (vr, name, what, start, place) in [
             (
@@ -252,7 +253,7 @@ joint angles and speeds in, driving torque of each motor out. With reference.sou
             .unit(u::FREQUENCY)
             .description("natural frequency f > 0 of the PD feedback, both poles of every axis at w = 2 pi f (critically damped): Kp = w^2, Kd = 2 w in acceleration units")
             .start(d.bandwidth)
-            .rule(|hz| if hz > 0.0 { Ok(()) } else { Err("must be > 0 Hz".into()) })
+            .rule(|hz: f64| if hz > 0.0 { Ok(()) } else { Err("must be > 0 Hz".into()) })
             .stored(place!(|m: Self| m.settings.bandwidth));
         t.parameter("control.prediction", VR_PREDICTION)
             .description("after each step, the torque for the robot's state predicted one step ahead with the controller's model \
@@ -270,17 +271,23 @@ outputs at the step's end)")
 
         // Inputs: the robot's measurements.
         t.input("joint[{i}].angle", VR_JOINT_ANGLE)
-            .axes(6)
+            .elements(6)
             .unit(u::ANGLE)
-            .description_per_axis(|i| format!("measured angle of J{i}{} (the robot's joint[{i}].angle)", j3_note(i)))
+            .description_per_element(|i| {
+                let i = i as u32 + 1;
+                format!("measured angle of J{i}{} (the robot's joint[{i}].angle)", j3_note(i))
+            })
             .start(0.0)
-            .stored_axis(axis_place!(|m: Self, i| m.joint_angle[i]));
+            .stored_per_element(element_place!(|m: Self, i| m.joint_angle[i]));
         t.input("joint[{i}].speed", VR_JOINT_SPEED)
-            .axes(6)
+            .elements(6)
             .unit(u::ANGULAR_VELOCITY)
-            .description_per_axis(|i| format!("measured speed of J{i}{} (the robot's joint[{i}].speed)", j3_note(i)))
+            .description_per_element(|i| {
+                let i = i as u32 + 1;
+                format!("measured speed of J{i}{} (the robot's joint[{i}].speed)", j3_note(i))
+            })
             .start(0.0)
-            .stored_axis(axis_place!(|m: Self, i| m.joint_speed[i]));
+            .stored_per_element(element_place!(|m: Self, i| m.joint_speed[i]));
         external::declare_inputs(&mut t, |m: &Self| &m.external, |m: &mut Self| &mut m.external);
 
         // Outputs.
@@ -290,38 +297,53 @@ outputs at the step's end)")
             (1..=N_JOINTS as u32).flat_map(|i| [VR_JOINT_ANGLE + i, VR_JOINT_SPEED + i]).collect();
         inputs.extend(external::inputs());
         t.output("drive[{i}].torque", VR_DRIVE_TORQUE)
-            .axes(6)
+            .elements(6)
             .unit(u::TORQUE)
-            .description_per_axis(|i| format!("driving torque for motor shaft {i} (the robot's drive[{i}].torque): inverse dynamics at the reference (rotor inertia included) through the gear, plus the friction model at the reference speed, plus PD feedback on the measured angles and speeds when they are set, after a step on the state predicted for the step's end (for a Jacobi master; control.prediction); within the drive's peak torque drive[{i}].peakTorque"))
+            .description_per_element(|i| { let i = i as u32 + 1; format!("driving torque for motor shaft {i} (the robot's drive[{i}].torque): inverse dynamics at the reference (rotor inertia included) through the gear, plus the friction model at the reference speed, plus PD feedback on the measured angles and speeds when they are set, after a step on the state predicted for the step's end (for a Jacobi master; control.prediction); within the drive's peak torque drive[{i}].peakTorque") })
             .depends_on(inputs)
-            .computed_axis(|m: &Self, i| m.outputs.drive_torque[i]);
+            .computed_per_element(|m: &Self, i| m.outputs.drive_torque[i]);
         t.output("reference[{i}].angle", VR_REFERENCE_ANGLE)
-            .axes(6)
+            .elements(6)
             .unit(u::ANGLE)
-            .description_per_axis(|i| format!("reference angle of J{i}{}", j3_note(i)))
-            .depends_on_per_axis(|i| external::inputs_of_axis(i).to_vec())
-            .computed_axis(|m: &Self, i| m.outputs.reference_angle[i]);
+            .description_per_element(|i| {
+                let i = i as u32 + 1;
+                format!("reference angle of J{i}{}", j3_note(i))
+            })
+            .depends_on_per_element(|i| {
+                let i = i as u32 + 1;
+                external::inputs_of_axis(i).to_vec()
+            })
+            .computed_per_element(|m: &Self, i| m.outputs.reference_angle[i]);
         t.output("reference[{i}].speed", VR_REFERENCE_SPEED)
-            .axes(6)
+            .elements(6)
             .unit(u::ANGULAR_VELOCITY)
-            .description_per_axis(|i| format!("reference speed of J{i}{}", j3_note(i)))
-            .depends_on_per_axis(|i| external::inputs_of_axis(i).to_vec())
-            .computed_axis(|m: &Self, i| m.outputs.reference_speed[i]);
+            .description_per_element(|i| {
+                let i = i as u32 + 1;
+                format!("reference speed of J{i}{}", j3_note(i))
+            })
+            .depends_on_per_element(|i| {
+                let i = i as u32 + 1;
+                external::inputs_of_axis(i).to_vec()
+            })
+            .computed_per_element(|m: &Self, i| m.outputs.reference_speed[i]);
         t.output("tracking[{i}].error", VR_TRACKING_ERROR)
-            .axes(6)
+            .elements(6)
             .unit(u::ANGLE)
             .description("tracking error of J{i}: reference[{i}].angle - joint[{i}].angle")
-            .depends_on_per_axis(|i| [&[VR_JOINT_ANGLE + i][..], &external::inputs_of_axis(i)].concat())
-            .computed_axis(|m: &Self, i| m.outputs.tracking_error[i]);
+            .depends_on_per_element(|i| {
+                let i = i as u32 + 1;
+                [&[VR_JOINT_ANGLE + i][..], &external::inputs_of_axis(i)].concat()
+            })
+            .computed_per_element(|m: &Self, i| m.outputs.tracking_error[i]);
 
         t.internal("startTime", place!(|m: Self| m.start_time));
         t.internal("time", place!(|m: Self| m.time));
         t.internal("external.time", place!(|m: Self| m.external_time));
-        t.internal_flag("initialized", place!(|m: Self| m.initialized));
-        t.internal_axes("loop.angle", axis_place!(|m: Self, i| m.loop_state.angle[i]));
-        t.internal_axes("loop.speed", axis_place!(|m: Self, i| m.loop_state.speed[i]));
-        t.internal_axes("loop.held", axis_place!(|m: Self, i| m.loop_state.held[i]));
-        t.internal_axes("loop.torque", axis_place!(|m: Self, i| m.loop_state.torque[i]));
+        t.internal("initialized", place!(|m: Self| m.initialized));
+        t.internal_elements("loop.angle", 6, element_place!(|m: Self, i| m.loop_state.angle[i]));
+        t.internal_elements("loop.speed", 6, element_place!(|m: Self, i| m.loop_state.speed[i]));
+        t.internal_elements("loop.held", 6, element_place!(|m: Self, i| m.loop_state.held[i]));
+        t.internal_elements("loop.torque", 6, element_place!(|m: Self, i| m.loop_state.torque[i]));
         t
     }
 

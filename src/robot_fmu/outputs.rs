@@ -485,16 +485,23 @@ impl Output {
             Value::Drive(field) => {
                 let (description, field) = (self.description, *field);
                 self.builder(t)
-                    .axes(N_JOINTS as u32)
-                    .description_per_axis(move |i| {
+                    .elements(N_JOINTS)
+                    .description_per_element(move |i| {
+                        let i = i as u32 + 1;
                         description
                             .replace("{i}", &i.to_string())
                             .replace("{c}", &j3_note_with_physical(i))
                             .replace("{p}", &physical_j3_note(i))
                     })
-                    .depends_on_per_axis(move |i| inputs.of(i))
-                    .depends_on_states_per_axis(move |i| states.of(vr, i))
-                    .computed_axis(move |m: &RobotFmu, i| field(m.drive_outputs())[i]);
+                    .depends_on_per_element(move |i| {
+                        let i = i as u32 + 1;
+                        inputs.of(i)
+                    })
+                    .depends_on_states_per_element(move |i| {
+                        let i = i as u32 + 1;
+                        states.of(vr, i)
+                    })
+                    .computed_per_element(move |m: &RobotFmu, i| field(m.drive_outputs())[i]);
             }
             Value::Pose(f) => {
                 let f = *f;

@@ -12,7 +12,7 @@ use crate::units as u;
 use am100ib::robot::{physical_to_controller, N_JOINTS};
 use fmi2_export::table::{Place, Table};
 use fmi2_export::variables::Variability;
-use fmi2_export::{axis_place, place};
+use fmi2_export::{element_place, place};
 
 /// Bounds of `solver.step` (s): below 1e-7 s a communication step of 1 s would take
 /// 10^7 substeps; 0.1 s is a hard cap. Within them, `exit_initialization` refuses a step
@@ -47,9 +47,10 @@ pub fn table() -> Table<RobotFmu> {
         .stored(place!(|m: RobotFmu| m.solver_step));
     // The start state: parameters, so that every master and SSP tool can set it.
     t.parameter("joint[{i}].initialAngle", VR_INITIAL_ANGLE)
-        .axes(6)
+        .elements(6)
         .unit(u::ANGLE)
-        .description_per_axis(|i| {
+        .description_per_element(|i| {
+            let i = i as u32 + 1;
             format!(
                 "angle of J{i}{} at the start time; within [joint[{i}].lowerLimit, joint[{i}].upperLimit] \
                  unless hardStops.enabled = false [default: the zero pose]",
@@ -57,56 +58,77 @@ pub fn table() -> Table<RobotFmu> {
             )
         })
         .start(0.0)
-        .stored_axis(axis_place!(|m: RobotFmu, i| m.initial_angle[i]));
+        .stored_per_element(element_place!(|m: RobotFmu, i| m.initial_angle[i]));
     t.parameter("joint[{i}].initialSpeed", VR_INITIAL_SPEED)
-        .axes(6)
+        .elements(6)
         .unit(u::ANGULAR_VELOCITY)
-        .description_per_axis(|i| format!("speed of J{i}{} at the start time [default: at rest]", j3_note(i)))
+        .description_per_element(|i| {
+            let i = i as u32 + 1;
+            format!("speed of J{i}{} at the start time [default: at rest]", j3_note(i))
+        })
         .start(0.0)
-        .stored_axis(axis_place!(|m: RobotFmu, i| m.initial_speed[i]));
+        .stored_per_element(element_place!(|m: RobotFmu, i| m.initial_speed[i]));
 
     // The joint state, the continuous states of model exchange: from the start state
     // (initial="calculated") on.
     t.output("joint[{i}].angle", VR_JOINT_ANGLE)
-        .axes(6)
+        .elements(6)
         .unit(u::ANGLE)
-        .description_per_axis(|i| format!("angle of J{i}{}; joint[{i}].initialAngle at the start", j3_note(i)))
+        .description_per_element(|i| {
+            let i = i as u32 + 1;
+            format!("angle of J{i}{}; joint[{i}].initialAngle at the start", j3_note(i))
+        })
         .nominal(1.0)
-        .initial_depends_on_per_axis(|i| vec![VR_INITIAL_ANGLE + i])
+        .initial_depends_on_per_element(|i| {
+            let i = i as u32 + 1;
+            vec![VR_INITIAL_ANGLE + i]
+        })
         .not_settable_hint("the start angle is the parameter joint[{i}].initialAngle")
-        .depends_on_states_per_axis(|i| vec![VR_JOINT_ANGLE + i])
-        .computed_axis(|m: &RobotFmu, i| physical_to_controller(&m.state.q)[i]);
+        .depends_on_states_per_element(|i| {
+            let i = i as u32 + 1;
+            vec![VR_JOINT_ANGLE + i]
+        })
+        .computed_per_element(|m: &RobotFmu, i| physical_to_controller(&m.state.q)[i]);
     t.output("joint[{i}].speed", VR_JOINT_SPEED)
-        .axes(6)
+        .elements(6)
         .unit(u::ANGULAR_VELOCITY)
-        .description_per_axis(|i| format!("speed of J{i}{}; joint[{i}].initialSpeed at the start", j3_note(i)))
+        .description_per_element(|i| {
+            let i = i as u32 + 1;
+            format!("speed of J{i}{}; joint[{i}].initialSpeed at the start", j3_note(i))
+        })
         .nominal(1.0)
         .derivative_of(VR_JOINT_ANGLE)
-        .initial_depends_on_per_axis(|i| vec![VR_INITIAL_SPEED + i])
+        .initial_depends_on_per_element(|i| {
+            let i = i as u32 + 1;
+            vec![VR_INITIAL_SPEED + i]
+        })
         .not_settable_hint("the start speed is the parameter joint[{i}].initialSpeed")
-        .depends_on_states_per_axis(|i| vec![VR_JOINT_SPEED + i])
-        .computed_axis(|m: &RobotFmu, i| physical_to_controller(&m.state.v)[i]);
+        .depends_on_states_per_element(|i| {
+            let i = i as u32 + 1;
+            vec![VR_JOINT_SPEED + i]
+        })
+        .computed_per_element(|m: &RobotFmu, i| physical_to_controller(&m.state.v)[i]);
 
     // Inputs.
     t.input("drive[{i}].torque", VR_DRIVE_TORQUE)
-        .axes(6)
+        .elements(6)
         .unit(u::TORQUE)
         .description(
             "driving torque on motor shaft {i} as commanded; the drive delivers it within drive[{i}].peakTorque",
         )
         .start(0.0)
-        .stored_axis(axis_place!(|m: RobotFmu, i| m.drive_torque[i]));
+        .stored_per_element(element_place!(|m: RobotFmu, i| m.drive_torque[i]));
     t.input("drive[{i}].friction", VR_DRIVE_FRICTION)
-        .axes(6)
+        .elements(6)
         .unit(u::TORQUE)
         .description("friction torque on motor shaft {i}, added algebraically to the driving torque (give it the sign that opposes the motion)")
         .start(0.0)
-        .stored_axis(axis_place!(|m: RobotFmu, i| m.inputs.friction_torque[i]));
+        .stored_per_element(element_place!(|m: RobotFmu, i| m.inputs.friction_torque[i]));
 
     // Computed outputs.
     outputs::declare(&mut t);
     t.output("drive[{i}].saturated", VR_DRIVE_SATURATED)
-        .axes(6)
+        .elements(6)
         .variability(Variability::Discrete)
         .description(
             "true while drive[{i}].torque is beyond drive[{i}].peakTorque and drive {i} delivers its peak torque \
@@ -114,26 +136,29 @@ pub fn table() -> Table<RobotFmu> {
              events only, located by the drive's event indicator (indicators 7-12: the margin of \
              drive[{i}].torque to the side of drive[{i}].peakTorque it was on at the last event)",
         )
-        .depends_on_per_axis(|i| vec![VR_DRIVE_TORQUE + i])
-        .computed_axis(|m: &RobotFmu, i| m.drives.side[i] != 0);
+        .depends_on_per_element(|i| {
+            let i = i as u32 + 1;
+            vec![VR_DRIVE_TORQUE + i]
+        })
+        .computed_per_element(|m: &RobotFmu, i| m.drives.side[i] != 0);
 
     // The integrated state (`sim::State`: physical angles q, speeds v, the integrals),
     // then the clock and the modes.
-    t.internal_axes("q", axis_place!(|m: RobotFmu, i| m.state.q[i]));
-    t.internal_axes("v", axis_place!(|m: RobotFmu, i| m.state.v[i]));
+    t.internal_elements("q", 6, element_place!(|m: RobotFmu, i| m.state.q[i]));
+    t.internal_elements("v", 6, element_place!(|m: RobotFmu, i| m.state.v[i]));
     outputs::declare_integrated(&mut t);
     t.internal("time", place!(|m: RobotFmu| m.time));
-    t.internal_flag("initialized", place!(|m: RobotFmu| m.initialized));
-    t.internal_flag("continuousTime", place!(|m: RobotFmu| m.continuous_time));
+    t.internal("initialized", place!(|m: RobotFmu| m.initialized));
+    t.internal("continuousTime", place!(|m: RobotFmu| m.continuous_time));
     // Model exchange: the branches the stops are held on between events, the drives' sides.
     for i in 0..N_JOINTS {
-        t.internal_integer(
+        t.internal(
             &format!("stops.held[{}]", i + 1),
             Place::new(move |m: &RobotFmu| m.stops_held[i], move |m: &mut RobotFmu| &mut m.stops_held[i]),
         );
     }
     for i in 0..N_JOINTS {
-        t.internal_integer(
+        t.internal(
             &format!("drives.side[{}]", i + 1),
             Place::new(move |m: &RobotFmu| m.drives.side[i], move |m: &mut RobotFmu| &mut m.drives.side[i]),
         );

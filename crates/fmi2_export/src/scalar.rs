@@ -28,6 +28,11 @@ pub trait Scalar: Clone + PartialEq + Display + Send + Sync + 'static {
     fn check_range(&self, _variable: &Variable) -> Result<(), String> {
         Ok(())
     }
+    /// False for a value no state may hold (a Real that is not finite), checked when an
+    /// internal field is restored.
+    fn is_finite(&self) -> bool {
+        true
+    }
     /// This value as an exactly representable f64 (its FMU-state encoding).
     fn to_f64(&self) -> f64;
     /// The inverse of [`Scalar::to_f64`]; `None` when `x` is not a value of this type.
@@ -64,6 +69,9 @@ impl Scalar for f64 {
             return Err(format!("above its maximum {max}{}", unit()));
         }
         Ok(())
+    }
+    fn is_finite(&self) -> bool {
+        f64::is_finite(*self)
     }
     fn to_f64(&self) -> f64 {
         *self

@@ -1,12 +1,17 @@
 //! Declaring a variable: [`Table::declare`] and its shorthands start a [`Builder`], whose
 //! methods set the metadata and whose binding method (`stored`, `computed`, ...) adds the
-//! row, or the rows of a block, to the table.
+//! row, or the rows of an array, to the table.
+//!
+//! An array (`.elements(n)`) is `n` variables of one declaration: its name, description and
+//! hint have `{i}`, the element's number in the FMI name (1..=n, as Modelica numbers an array),
+//! and its value references are `vr + 1 ..= vr + n`; every closure of a `_per_element` method
+//! gets the element's index `i`, 0-based (0..n), as Rust indexes the array it reads.
 
 use std::any::Any;
 use std::sync::Arc;
 
 use super::binding::{Rule, Slot, Source};
-use super::place::{AxisPlace, Place, Reader};
+use super::place::{ElementPlace, Place, Reader};
 use super::rows::Table;
 use crate::scalar::Scalar;
 use crate::variables::{Causality, Initial, Start, Unit, VarType, Variability, Variable};
@@ -18,7 +23,7 @@ impl<D: 'static> Table<D> {
             table: self,
             name: name.to_owned(),
             vr,
-            axes: None,
+            elements: None,
             causality,
             variability,
             initial: None,
@@ -66,18 +71,29 @@ impl<D: 'static> Table<D> {
 
 /// How the description of a declaration is made.
 enum Description {
-    /// `{i}` is replaced by the axis number.
+    /// `{i}` is replaced by the element's number (from 1).
     Text(String),
-    /// Per axis (1-based).
-    PerAxis(Arc<dyn Fn(u32) -> String>),
+    /// Per element (its index, from 0).
+    PerElement(Arc<dyn Fn(usize) -> String>),
 }
 
 /// Dependencies of an output or derivative: on inputs (feed-through) or on states.
 enum Dependencies {
     None,
     All(Vec<u32>),
-    /// Per axis (1-based).
-    PerAxis(Arc<dyn Fn(u32) -> Vec<u32>>),
+    /// Per element (its index, from 0).
+    PerElement(Arc<dyn Fn(usize) -> Vec<u32>>),
+}
+
+impl Dependencies {
+    /// The dependencies of element `i` (its index; 0 for a scalar).
+    fn of(&self, i: usize) -> Vec<u32> {
+        match self {
+            Dependencies::None => Vec::new(),
+            Dependencies::All(v) => v.clone(),
+            Dependencies::PerElement(f) => f(i),
+        }
+    }
 }
 
 /// A declaration being written; finished by one of its binding methods.
@@ -86,21 +102,24 @@ pub struct Builder<'t, D> {
     table: &'t mut Table<D>,
     name: String,
     vr: u32,
-    /// `Some(n)`: a block of `n` variables, `name` and description with `{i}` = 1..n,
+    /// `Some(n)`: an array of `n` variables, `name` and description with `{i}` = 1..=n,
     /// value references `vr + 1 ..= vr + n`.
-    axes: Option<u32>,
+    elements: Option<usize>,
     causality: Causality,
     variability: Variability,
     initial: Option<Initial>,
     unit: Option<Unit>,
     description: Description,
     start: Option<Start>,
-    starts: Option<Box<dyn Fn(usize) -> f64>>,
+    /// Per element (its index, from 0).
+    starts: Option<Box<dyn Fn(usize) -> Start>>,
     dependencies: Dependencies,
-    /// Per axis (1-based): the Knowns of Initialization Mode an initial unknown depends on.
-    initial_dependencies: Option<Arc<dyn Fn(u32) -> Vec<u32>>>,
+    /// Per element (its index, from 0): the Knowns of Initialization Mode an initial unknown
+    /// depends on.
+    initial_dependencies: Option<Arc<dyn Fn(usize) -> Vec<u32>>>,
     state_dependencies: Dependencies,
-    /// The state's value reference (a block: of its first axis, `vr + i` for axis `i`).
+    /// The state's value reference (an array: the base of the state array, whose element
+    /// number `i` is at `base + i`).
     derivative_of: Option<u32>,
     nominal: Option<f64>,
     min: Option<f64>,
@@ -111,10 +130,11 @@ pub struct Builder<'t, D> {
 }
 
 impl<'t, D: 'static> Builder<'t, D> {
-    /// A block of `n` variables: `{i}` in the name and description is 1..n, the value
-    /// references are `vr + i`, and the binding methods with `_axis` get `i - 1`.
-    pub fn axes(mut self, n: u32) -> Self {
-        self.axes = Some(n);
+    /// An array of `n` variables (see the module docs): `{i}` in the name, description and
+    /// hint is the element's number 1..=n, the value references are `vr + 1 ..= vr + n`, and
+    /// the closures of the `_per_element` methods get the element's index 0..n.
+    pub fn elements(mut self, n: usize) -> Self {
+        self.elements = Some(n);
         self
     }
     pub fn variability(mut self, variability: Variability) -> Self {
@@ -134,14 +154,14 @@ impl<'t, D: 'static> Builder<'t, D> {
         self.unit = unit;
         self
     }
-    /// The description; `{i}` is the axis number in a block.
+    /// The description; `{i}` is the element's number (from 1) in an array.
     pub fn description(mut self, text: impl Into<String>) -> Self {
         self.description = Description::Text(text.into());
         self
     }
-    /// The description of axis `i` (1-based) of a block.
-    pub fn description_per_axis(mut self, text: impl Fn(u32) -> String + 'static) -> Self {
-        self.description = Description::PerAxis(Arc::new(text));
+    /// The description of element `i` (its index, from 0) of an array.
+    pub fn description_per_element(mut self, text: impl Fn(usize) -> String + 'static) -> Self {
+        self.description = Description::PerElement(Arc::new(text));
         self
     }
     /// The start value (also `initial="exact"` for an output).
@@ -149,20 +169,15 @@ impl<'t, D: 'static> Builder<'t, D> {
         self.start = Some(value.start());
         self
     }
-    /// Real start values per axis (`values(i)`, `i = 0..n`).
-    pub fn start_per_axis(mut self, values: impl Fn(usize) -> f64 + 'static) -> Self {
-        self.starts = Some(Box::new(values));
+    /// The start value of element `i` (its index, from 0) of an array.
+    pub fn start_per_element<T: Scalar>(mut self, values: impl Fn(usize) -> T + 'static) -> Self {
+        self.starts = Some(Box::new(move |i| values(i).start()));
         self
     }
-    /// An extra rule for sets of a Real, e.g. `|hz| if hz > 0.0 { Ok(()) } else { Err("must be > 0 Hz".into()) }`.
-    pub fn rule(self, rule: impl Fn(f64) -> Result<(), String> + Send + Sync + 'static) -> Self {
-        self.typed_rule(rule)
-    }
-    /// An extra rule for sets of an Integer.
-    pub fn integer_rule(self, rule: impl Fn(i32) -> Result<(), String> + Send + Sync + 'static) -> Self {
-        self.typed_rule(rule)
-    }
-    fn typed_rule<T: Scalar>(mut self, rule: impl Fn(T) -> Result<(), String> + Send + Sync + 'static) -> Self {
+    /// An extra rule for sets, of the binding's type, e.g.
+    /// `.rule(|hz: f64| if hz > 0.0 { Ok(()) } else { Err("must be > 0 Hz".into()) })`; a rule of
+    /// another type than the binding's is refused when the declaration is finished.
+    pub fn rule<T: Scalar>(mut self, rule: impl Fn(T) -> Result<(), String> + Send + Sync + 'static) -> Self {
         let rule: Rule<T> = Arc::new(rule);
         self.rule = Some(Box::new(rule));
         self
@@ -184,15 +199,15 @@ impl<'t, D: 'static> Builder<'t, D> {
         self.dependencies = Dependencies::All(inputs);
         self
     }
-    /// The inputs output `i` (1-based) of a block depends on directly.
-    pub fn depends_on_per_axis(mut self, inputs: impl Fn(u32) -> Vec<u32> + 'static) -> Self {
-        self.dependencies = Dependencies::PerAxis(Arc::new(inputs));
+    /// The inputs element `i` (its index, from 0) of an array of outputs depends on directly.
+    pub fn depends_on_per_element(mut self, inputs: impl Fn(usize) -> Vec<u32> + 'static) -> Self {
+        self.dependencies = Dependencies::PerElement(Arc::new(inputs));
         self
     }
-    /// The Knowns of Initialization Mode (parameters, inputs) that output `i` (1-based) of a
-    /// block depends on at the start: its InitialUnknowns dependencies. Without it the
-    /// output is taken to depend on all of them.
-    pub fn initial_depends_on_per_axis(mut self, knowns: impl Fn(u32) -> Vec<u32> + 'static) -> Self {
+    /// The Knowns of Initialization Mode (parameters, inputs) that element `i` (its index,
+    /// from 0) of an array of outputs depends on at the start: its InitialUnknowns
+    /// dependencies. Without it the output is taken to depend on all of them.
+    pub fn initial_depends_on_per_element(mut self, knowns: impl Fn(usize) -> Vec<u32> + 'static) -> Self {
         self.initial_dependencies = Some(Arc::new(knowns));
         self
     }
@@ -202,20 +217,20 @@ impl<'t, D: 'static> Builder<'t, D> {
         self.state_dependencies = Dependencies::All(states);
         self
     }
-    /// The continuous states output `i` (1-based) of a block depends on directly.
-    pub fn depends_on_states_per_axis(mut self, states: impl Fn(u32) -> Vec<u32> + 'static) -> Self {
-        self.state_dependencies = Dependencies::PerAxis(Arc::new(states));
+    /// The continuous states element `i` (its index, from 0) of an array depends on directly.
+    pub fn depends_on_states_per_element(mut self, states: impl Fn(usize) -> Vec<u32> + 'static) -> Self {
+        self.state_dependencies = Dependencies::PerElement(Arc::new(states));
         self
     }
     /// Model exchange: this variable is the time derivative of the continuous state `state`
-    /// (value reference). In a block, axis `i` is the derivative of state `state + i`: pass
-    /// the state block's base.
+    /// (value reference). In an array, element number `i` is the derivative of state
+    /// `state + i`: pass the state array's base.
     pub fn derivative_of(mut self, state: u32) -> Self {
         self.derivative_of = Some(state);
         self
     }
     /// What a master should set instead, appended to the refusal of a set that this
-    /// variable does not allow (`{i}` is the axis): for a variable that users are likely
+    /// variable does not allow (`{i}` is the element's number): for a variable that users are likely
     /// to mistake for a settable one.
     pub fn not_settable_hint(mut self, hint: &str) -> Self {
         self.not_settable_hint = Some(hint.to_owned());
@@ -231,8 +246,8 @@ impl<'t, D: 'static> Builder<'t, D> {
     pub fn stored<T: Scalar>(self, place: Place<D, T>) {
         self.finish(move |_| Source::Stored(place.clone()));
     }
-    /// A block held as set.
-    pub fn stored_axis<T: Scalar>(self, place: AxisPlace<D, T>) {
+    /// An array held as set: element `i` (its index, from 0) at `place`'s element `i`.
+    pub fn stored_per_element<T: Scalar>(self, place: ElementPlace<D, T>) {
         self.finish(move |i| Source::Stored(place.at(i)));
     }
     /// Computed by the model.
@@ -240,8 +255,8 @@ impl<'t, D: 'static> Builder<'t, D> {
         let read: Reader<D, T> = Arc::new(read);
         self.finish(move |_| Source::Computed(Arc::clone(&read)));
     }
-    /// A computed block: `read(data, i)` for `i = 0..n`.
-    pub fn computed_axis<T: Scalar>(self, read: impl Fn(&D, usize) -> T + Send + Sync + 'static) {
+    /// A computed array: element `i` is `read(data, i)`, `i = 0..n`.
+    pub fn computed_per_element<T: Scalar>(self, read: impl Fn(&D, usize) -> T + Send + Sync + 'static) {
         let read = Arc::new(read);
         self.finish(move |i| {
             let read = Arc::clone(&read);
@@ -254,12 +269,12 @@ impl<'t, D: 'static> Builder<'t, D> {
         let value: Reader<D, T> = Arc::new(value);
         self.finish(move |_| Source::OutputWithStart { value: Arc::clone(&value), start: start.clone() });
     }
-    /// A computed block of outputs with `initial="exact"` whose start values are held at
+    /// A computed array of outputs with `initial="exact"` whose start values are held at
     /// `start` until initialization ends (reads before then return them as set).
-    pub fn computed_axis_with_start<T: Scalar>(
+    pub fn computed_per_element_with_start<T: Scalar>(
         self,
         value: impl Fn(&D, usize) -> T + Send + Sync + 'static,
-        start: AxisPlace<D, T>,
+        start: ElementPlace<D, T>,
     ) {
         let value = Arc::new(value);
         self.finish(move |i| {
@@ -273,7 +288,7 @@ impl<'t, D: 'static> Builder<'t, D> {
             table,
             name,
             vr,
-            axes,
+            elements,
             causality,
             variability,
             initial,
@@ -291,20 +306,22 @@ impl<'t, D: 'static> Builder<'t, D> {
             rule,
             not_settable_hint,
         } = self;
-        if let Some(s) = start {
+        let check_start = |s: Start| {
             assert_eq!(start_type(s), T::TYPE, "{name}: start value of another type than the binding");
-        }
+            s
+        };
         let rule = rule.map(|r| match r.downcast::<Rule<T>>() {
             Ok(r) => *r,
             Err(_) => panic!("{name}: a rule of another type than the binding"),
         });
-        let block = axes.is_some();
-        for k in 0..axes.unwrap_or(1) {
-            let i = k + 1;
-            let expand = |s: &str| if block { s.replace("{i}", &i.to_string()) } else { s.to_owned() };
+        let array = elements.is_some();
+        for i in 0..elements.unwrap_or(1) {
+            // The element's number in its FMI name, and its value reference's offset.
+            let number = u32::try_from(i + 1).expect("fewer than 2^32 elements");
+            let expand = |s: &str| if array { s.replace("{i}", &number.to_string()) } else { s.to_owned() };
             let variable = Variable {
                 name: expand(&name),
-                value_reference: if block { vr + i } else { vr },
+                value_reference: if array { vr + number } else { vr },
                 var_type: T::TYPE,
                 causality,
                 variability,
@@ -312,26 +329,18 @@ impl<'t, D: 'static> Builder<'t, D> {
                 unit,
                 description: match &description {
                     Description::Text(t) => expand(t),
-                    Description::PerAxis(f) => f(i),
+                    Description::PerElement(f) => f(i),
                 },
-                start: starts.as_ref().map(|f| Start::Real(f(k as usize))).or(start),
-                input_dependencies: match &dependencies {
-                    Dependencies::None => Vec::new(),
-                    Dependencies::All(v) => v.clone(),
-                    Dependencies::PerAxis(f) => f(i),
-                },
+                start: starts.as_ref().map(|f| f(i)).or(start).map(check_start),
+                input_dependencies: dependencies.of(i),
                 initial_dependencies: initial_dependencies.as_ref().map(|f| f(i)),
-                state_dependencies: match &state_dependencies {
-                    Dependencies::None => Vec::new(),
-                    Dependencies::All(v) => v.clone(),
-                    Dependencies::PerAxis(f) => f(i),
-                },
-                derivative_of: derivative_of.map(|state| if block { state + i } else { state }),
+                state_dependencies: state_dependencies.of(i),
+                derivative_of: derivative_of.map(|state| if array { state + number } else { state }),
                 nominal,
                 min,
                 max,
             };
-            let slot = Slot { source: source(k as usize), rule: rule.clone() };
+            let slot = Slot { source: source(i), rule: rule.clone() };
             table.push(variable, T::bind(slot), not_settable_hint.as_deref().map(expand));
         }
     }

@@ -6,34 +6,42 @@
 //! refusal messages), the modelDescription, and the FMU state: a state is the value of every
 //! stored variable plus the model's internal fields declared here with [`Table::internal`].
 //!
-//! A declaration is a builder, finished by its binding:
+//! A declaration is a builder, finished by its binding. An array (`.elements(n)`) is `n`
+//! variables of one declaration: `{i}` in its name, description and hint is the element's
+//! number in the FMI name, 1..=n; its value references are `vr + 1 ..= vr + n`; and every
+//! closure of the builder (`_per_element`, [`element_place!`](crate::element_place!)) gets the
+//! element's index `i`, 0..n, as Rust indexes the model's array:
 //!
 //! ```
 //! use fmi2_export::table::{Phase, Table};
-//! use fmi2_export::{axis_place, place};
+//! use fmi2_export::{element_place, place};
 //!
 //! #[derive(Clone, Default)]
-//! struct Spring {
+//! struct Springs {
 //!     force: f64,
-//!     stiffness: [f64; 6],
-//!     position: [f64; 6],
+//!     stiffness: [f64; 3],
+//!     position: [f64; 3],
 //! }
 //!
-//! let mut t = Table::<Spring>::new();
-//! t.input("force", 1).start(0.0).description("applied force").stored(place!(|m: Spring| m.force));
+//! let mut t = Table::<Springs>::new();
+//! t.input("force", 1).start(0.0).description("applied force").stored(place!(|m: Springs| m.force));
 //! t.parameter("spring[{i}].stiffness", 10)
-//!     .axes(6)
+//!     .elements(3)
 //!     .min(0.0)
-//!     .start(100.0)
+//!     .start_per_element(|i| 100.0 * (i + 1) as f64)
 //!     .description("stiffness of spring {i}")
-//!     .stored_axis(axis_place!(|m: Spring, i| m.stiffness[i]));
+//!     .stored_per_element(element_place!(|m: Springs, i| m.stiffness[i]));
 //! t.output("spring[{i}].position", 20)
-//!     .axes(6)
-//!     .description("position of spring {i}")
-//!     .computed_axis(|m: &Spring, i| m.position[i]);
-//! assert_eq!(t.variables().len(), 13);
+//!     .elements(3)
+//!     .description_per_element(|i| format!("position of spring {}, at index {i}", i + 1))
+//!     .computed_per_element(|m: &Springs, i| m.position[i]);
+//! t.internal_elements("position", 3, element_place!(|m: Springs, i| m.position[i]));
+//! let variables = t.variables();
+//! assert_eq!(variables.len(), 7);
+//! assert_eq!((variables[3].name.as_str(), variables[3].value_reference), ("spring[3].stiffness", 13));
+//! assert_eq!(variables[6].description, "position of spring 3, at index 2");
 //!
-//! let mut m = Spring::default();
+//! let mut m = Springs::default();
 //! t.set(&mut m, 13, 250.0, Phase::BeforeInitialization).unwrap(); // spring[3].stiffness
 //! assert_eq!(m.stiffness[2], 250.0);
 //! let e = t.set(&mut m, 13, -1.0, Phase::BeforeInitialization).unwrap_err().to_string();
@@ -66,7 +74,7 @@ pub use access::Phase;
 pub use binding::{Binding, Slot};
 pub use builder::Builder;
 pub use errors::{RestoreError, SetError};
-pub use place::{AxisPlace, Place};
+pub use place::{ElementPlace, Place};
 pub use rows::{Declared, Table};
 
 #[cfg(test)]

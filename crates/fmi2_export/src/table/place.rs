@@ -1,6 +1,7 @@
-//! Where a stored value lives in the model data: a [`Place`] (one value) or an [`AxisPlace`]
-//! (the elements of a block), each written once as a path by [`place!`](crate::place!) or
-//! [`axis_place!`](crate::axis_place!), which make the read and the write closure from it.
+//! Where a stored value lives in the model data: a [`Place`] (one value) or an
+//! [`ElementPlace`] (each element of an array), each written once as a path by
+//! [`place!`](crate::place!) or [`element_place!`](crate::element_place!), which make the read
+//! and the write closure from it.
 
 use std::sync::Arc;
 
@@ -10,7 +11,7 @@ pub(crate) type Reader<D, T> = Arc<dyn Fn(&D) -> T + Send + Sync>;
 pub(crate) type Writer<D, T> = Arc<dyn Fn(&mut D) -> &mut T + Send + Sync>;
 
 /// A value the model holds as set: read and written in place. Made with [`place!`](crate::place!) (or
-/// [`crate::axis_place!`] for blocks), which writes the path once for both closures.
+/// [`crate::element_place!`] for arrays), which writes the path once for both closures.
 pub struct Place<D, T> {
     pub(crate) read: Reader<D, T>,
     pub(crate) write: Writer<D, T>,
@@ -32,24 +33,26 @@ impl<D, T> Place<D, T> {
     }
 }
 
-/// A block's places: `read(data, i)` and `write(data, i)` for `i = 0..n`.
-pub struct AxisPlace<D, T> {
-    read: AxisReader<D, T>,
-    write: AxisWriter<D, T>,
+/// The places of an array's elements: `read(data, i)` and `write(data, i)` for each index
+/// `i` (from 0) of the array; how many there are is the declaration's (`.elements(n)`).
+pub struct ElementPlace<D, T> {
+    read: ElementReader<D, T>,
+    write: ElementWriter<D, T>,
 }
 
-type AxisReader<D, T> = Arc<dyn Fn(&D, usize) -> T + Send + Sync>;
-type AxisWriter<D, T> = Arc<dyn Fn(&mut D, usize) -> &mut T + Send + Sync>;
+type ElementReader<D, T> = Arc<dyn Fn(&D, usize) -> T + Send + Sync>;
+type ElementWriter<D, T> = Arc<dyn Fn(&mut D, usize) -> &mut T + Send + Sync>;
 
-impl<D: 'static, T: 'static> AxisPlace<D, T> {
-    /// `read` and `write` must reach the same value (use [`crate::axis_place!`]).
+impl<D: 'static, T: 'static> ElementPlace<D, T> {
+    /// `read` and `write` must reach the same value (use [`crate::element_place!`]).
     pub fn new(
         read: impl Fn(&D, usize) -> T + Send + Sync + 'static,
         write: impl Fn(&mut D, usize) -> &mut T + Send + Sync + 'static,
     ) -> Self {
-        AxisPlace { read: Arc::new(read), write: Arc::new(write) }
+        ElementPlace { read: Arc::new(read), write: Arc::new(write) }
     }
 
+    /// The place of element `i` (its index, from 0).
     pub(crate) fn at(&self, i: usize) -> Place<D, T> {
         let (read, write) = (Arc::clone(&self.read), Arc::clone(&self.write));
         Place { read: Arc::new(move |d: &D| read(d, i)), write: Arc::new(move |d: &mut D| write(d, i)) }
@@ -65,11 +68,12 @@ macro_rules! place {
     };
 }
 
-/// An [`AxisPlace`] from one path: `axis_place!(|m: Model, i| m.inputs.torque[i])`.
+/// An [`ElementPlace`] from one path: `element_place!(|m: Model, i| m.inputs.torque[i])` reads
+/// `m.inputs.torque[i]` and writes `&mut m.inputs.torque[i]` for the index `i` (from 0).
 #[macro_export]
-macro_rules! axis_place {
+macro_rules! element_place {
     (|$m:ident : $model:ty, $i:ident| $($path:tt)+) => {
-        $crate::table::AxisPlace::new(
+        $crate::table::ElementPlace::new(
             move |$m: &$model, $i: usize| $($path)+,
             move |$m: &mut $model, $i: usize| &mut $($path)+,
         )

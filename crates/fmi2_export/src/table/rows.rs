@@ -5,8 +5,9 @@
 use std::sync::Arc;
 
 use super::binding::{Binding, Slot, Source};
-use super::place::{AxisPlace, Place};
+use super::place::{ElementPlace, Place};
 use super::vr_index::VrIndex;
+use crate::scalar::Scalar;
 use crate::variables::Variable;
 
 /// One row of the table.
@@ -18,16 +19,10 @@ pub struct Declared<D> {
 }
 
 /// A field of the model's own state that no variable stores (integrated state, time, flags):
-/// saved in FMU states after the variables.
+/// saved in FMU states after the variables. Its binding is always stored, without a rule.
 pub(crate) struct Internal<D> {
     pub(crate) name: String,
-    pub(crate) kind: InternalKind<D>,
-}
-
-pub(crate) enum InternalKind<D> {
-    Real(Place<D, f64>),
-    Integer(Place<D, i32>),
-    Flag(Place<D, bool>),
+    pub(crate) binding: Binding<D>,
 }
 
 /// Every variable of a model, and its internal state fields.
@@ -45,33 +40,23 @@ impl<D: 'static> Default for Table<D> {
     }
 }
 
-const AXES: usize = 6;
-
 impl<D: 'static> Table<D> {
     pub fn new() -> Self {
         Table { rows: Vec::new(), by_vr: VrIndex::default(), internal: Vec::new() }
     }
 
-    /// An internal Real field (saved in FMU states, checked finite when restored).
-    pub fn internal(&mut self, name: &str, place: Place<D, f64>) {
-        self.internal.push(Internal { name: name.to_owned(), kind: InternalKind::Real(place) });
+    /// An internal field of any type (saved in FMU states; a Real is checked finite when
+    /// restored).
+    pub fn internal<T: Scalar>(&mut self, name: &str, place: Place<D, T>) {
+        let binding = T::bind(Slot { source: Source::Stored(place), rule: None });
+        self.internal.push(Internal { name: name.to_owned(), binding });
     }
 
-    /// Six internal Real fields `name[1]` .. `name[6]`.
-    pub fn internal_axes(&mut self, name: &str, place: AxisPlace<D, f64>) {
-        for i in 0..AXES {
+    /// The internal fields of an array of `n` elements, `name[1]` .. `name[n]`.
+    pub fn internal_elements<T: Scalar>(&mut self, name: &str, n: usize, place: ElementPlace<D, T>) {
+        for i in 0..n {
             self.internal(&format!("{name}[{}]", i + 1), place.at(i));
         }
-    }
-
-    /// An internal Integer field (a counter, a mode).
-    pub fn internal_integer(&mut self, name: &str, place: Place<D, i32>) {
-        self.internal.push(Internal { name: name.to_owned(), kind: InternalKind::Integer(place) });
-    }
-
-    /// An internal Boolean field.
-    pub fn internal_flag(&mut self, name: &str, place: Place<D, bool>) {
-        self.internal.push(Internal { name: name.to_owned(), kind: InternalKind::Flag(place) });
     }
 
     pub(crate) fn push(&mut self, variable: Variable, binding: Binding<D>, not_settable_hint: Option<String>) {
@@ -118,31 +103,22 @@ impl<D: 'static> Table<D> {
             };
             Slot { source, rule: s.rule }
         }
+        let binding = |b: Binding<D>| match b {
+            Binding::Real(s) => Binding::Real(slot(s, inner, inner_mut)),
+            Binding::Integer(s) => Binding::Integer(slot(s, inner, inner_mut)),
+            Binding::Boolean(s) => Binding::Boolean(slot(s, inner, inner_mut)),
+        };
         let rows = self
             .rows
             .into_iter()
             .map(|r| Declared {
                 variable: r.variable,
                 not_settable_hint: r.not_settable_hint,
-                binding: match r.binding {
-                    Binding::Real(s) => Binding::Real(slot(s, inner, inner_mut)),
-                    Binding::Integer(s) => Binding::Integer(slot(s, inner, inner_mut)),
-                    Binding::Boolean(s) => Binding::Boolean(slot(s, inner, inner_mut)),
-                },
+                binding: binding(r.binding),
             })
             .collect();
-        let internal = self
-            .internal
-            .into_iter()
-            .map(|f| Internal {
-                name: f.name,
-                kind: match f.kind {
-                    InternalKind::Real(p) => InternalKind::Real(place(p, inner, inner_mut)),
-                    InternalKind::Integer(p) => InternalKind::Integer(place(p, inner, inner_mut)),
-                    InternalKind::Flag(p) => InternalKind::Flag(place(p, inner, inner_mut)),
-                },
-            })
-            .collect();
+        let internal =
+            self.internal.into_iter().map(|f| Internal { name: f.name, binding: binding(f.binding) }).collect();
         Table { rows, by_vr: self.by_vr, internal }
     }
 }

@@ -4,7 +4,7 @@
 
 use super::binding::{Binding, Slot, Source};
 use super::errors::RestoreError;
-use super::rows::{Declared, InternalKind, Table};
+use super::rows::{Declared, Table};
 use crate::scalar::Scalar;
 use crate::variables::{Causality, Variable};
 
@@ -33,12 +33,7 @@ impl<D: 'static> Table<D> {
             out.extend_from_slice(&row.binding.stored_f64(data).to_le_bytes());
         }
         for field in &self.internal {
-            let x = match &field.kind {
-                InternalKind::Real(p) => (p.read)(data),
-                InternalKind::Integer(p) => (p.read)(data).to_f64(),
-                InternalKind::Flag(p) => (p.read)(data).to_f64(),
-            };
-            out.extend_from_slice(&x.to_le_bytes());
+            out.extend_from_slice(&field.binding.stored_f64(data).to_le_bytes());
         }
     }
 
@@ -57,14 +52,7 @@ impl<D: 'static> Table<D> {
         }
         for field in &self.internal {
             let x = values.next().expect("length checked");
-            match &field.kind {
-                InternalKind::Real(_) if !x.is_finite() => {
-                    return Err(RestoreError::NotFinite { name: field.name.clone(), value: x });
-                }
-                InternalKind::Real(p) => *(p.write)(data) = x,
-                InternalKind::Integer(p) => *(p.write)(data) = from_f64(&field.name, x)?,
-                InternalKind::Flag(p) => *(p.write)(data) = from_f64(&field.name, x)?,
-            }
+            field.binding.restore_internal(&field.name, data, x)?;
         }
         Ok(())
     }
@@ -104,6 +92,26 @@ impl<D> Binding<D> {
             Binding::Real(s) => restore(s, variable, data, x),
             Binding::Integer(s) => restore(s, variable, data, x),
             Binding::Boolean(s) => restore(s, variable, data, x),
+        }
+    }
+
+    /// An internal field's value: of its type and, for a Real, finite (no variable, no rule).
+    fn restore_internal(&self, name: &str, data: &mut D, x: f64) -> Result<(), RestoreError> {
+        fn restore<D, T: Scalar>(s: &Slot<D, T>, name: &str, data: &mut D, x: f64) -> Result<(), RestoreError> {
+            let value: T = from_f64(name, x)?;
+            if !value.is_finite() {
+                return Err(RestoreError::NotFinite { name: name.to_owned(), value: x });
+            }
+            match &s.source {
+                Source::Stored(p) => *(p.write)(data) = value,
+                _ => unreachable!("an internal field is stored"),
+            }
+            Ok(())
+        }
+        match self {
+            Binding::Real(s) => restore(s, name, data, x),
+            Binding::Integer(s) => restore(s, name, data, x),
+            Binding::Boolean(s) => restore(s, name, data, x),
         }
     }
 }

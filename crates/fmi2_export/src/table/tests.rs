@@ -2,7 +2,7 @@
 
 use super::vr_index::VrIndex;
 use super::*;
-use crate::{axis_place, place};
+use crate::{element_place, place};
 
 /// A model as a user would grow it: `with_gain` adds one declaration, nothing else.
 #[derive(Clone, Debug, PartialEq, Default)]
@@ -19,16 +19,16 @@ fn table(with_gain: bool) -> Table<Model> {
     let mut t = Table::new();
     t.parameter("mode", 1)
         .start(0)
-        .integer_rule(|m| if m >= 0 { Ok(()) } else { Err("must be >= 0".into()) })
+        .rule(|m: i32| if m >= 0 { Ok(()) } else { Err("must be >= 0".into()) })
         .stored(place!(|m: Model| m.mode));
     t.parameter("enabled", 2).start(false).stored(place!(|m: Model| m.enabled));
     if with_gain {
         t.parameter("gain", 3).start(0.0).min(0.0).stored(place!(|m: Model| m.gain));
     }
-    t.input("torque[{i}]", 10).axes(6).start(0.0).stored_axis(axis_place!(|m: Model, i| m.torque[i]));
+    t.input("torque[{i}]", 10).elements(6).start(0.0).stored_per_element(element_place!(|m: Model, i| m.torque[i]));
     t.output("angle", 20).computed(|m: &Model| m.angle);
     t.internal("angle", place!(|m: Model| m.angle));
-    t.internal_integer("ticks", place!(|m: Model| m.ticks));
+    t.internal("ticks", place!(|m: Model| m.ticks));
     t
 }
 

@@ -67,7 +67,7 @@ impl FmuModel for Dummy {
             .initial(Initial::Exact)
             .description("m of the dummy")
             .start(1.0)
-            .rule(|m| if m > 0.0 { Ok(()) } else { Err("must be > 0".into()) })
+            .rule(|m: f64| if m > 0.0 { Ok(()) } else { Err("must be > 0".into()) })
             .stored(place!(|d: Self| d.m));
         t.parameter("damped", DAMPED)
             .initial(Initial::Exact)
@@ -78,7 +78,7 @@ impl FmuModel for Dummy {
             .initial(Initial::Exact)
             .description("nsub of the dummy")
             .start(10)
-            .integer_rule(|n| if n >= 1 { Ok(()) } else { Err("must be >= 1".into()) })
+            .rule(|n: i32| if n >= 1 { Ok(()) } else { Err("must be >= 1".into()) })
             .stored(place!(|d: Self| d.nsub));
         t.output("x", X)
             .initial(Initial::Exact)
@@ -97,7 +97,7 @@ impl FmuModel for Dummy {
             .computed(|d: &Self| d.steps);
         t.internal("t", place!(|d: Self| d.t));
         t.internal("v", place!(|d: Self| d.v));
-        t.internal_integer("steps", place!(|d: Self| d.steps));
+        t.internal("steps", place!(|d: Self| d.steps));
         t
     }
 

@@ -10,7 +10,7 @@ use fmi2_export::model_exchange::{self as me, continuous_states};
 use fmi2_export::table::{Place, Table};
 use fmi2_export::types::*;
 use fmi2_export::variables::Variability;
-use fmi2_export::{axis_place, place};
+use fmi2_export::{element_place, place};
 use fmi2_export::{EventInfo, FmuModel, ModelError, ModelExchange, ModelExchangeInfo, StepOutcome};
 
 use fmi2Status::*;
@@ -74,7 +74,7 @@ impl FmuModel for Springs {
             .variability(Variability::Tunable)
             .description("mass of each")
             .start(1.0)
-            .rule(|m| if m > 0.0 { Ok(()) } else { Err("must be > 0".into()) })
+            .rule(|m: f64| if m > 0.0 { Ok(()) } else { Err("must be > 0".into()) })
             .stored(place!(|s: Self| s.m));
         t.parameter("damped", DAMPED)
             .description("c = 0.5 when true, else 0")
@@ -83,44 +83,62 @@ impl FmuModel for Springs {
         t.parameter("substeps", SUBSTEPS)
             .description("Euler substeps per communication step")
             .start(4)
-            .integer_rule(|n| if n >= 1 { Ok(()) } else { Err("must be >= 1".into()) })
+            .rule(|n: i32| if n >= 1 { Ok(()) } else { Err("must be >= 1".into()) })
             .stored(place!(|s: Self| s.substeps));
         t.parameter("k[{i}]", K)
-            .axes(N as u32)
+            .elements(N)
             .min(0.0)
-            .description_per_axis(|i| format!("stiffness of spring {i}"))
-            .start_per_axis(|i| 10.0 * (i + 1) as f64)
-            .stored_axis(axis_place!(|s: Self, i| s.k[i]));
+            .description_per_element(|i| {
+                let i = i as u32 + 1;
+                format!("stiffness of spring {i}")
+            })
+            .start_per_element(|i| 10.0 * (i + 1) as f64)
+            .stored_per_element(element_place!(|s: Self, i| s.k[i]));
         t.parameter("x0[{i}]", X0)
-            .axes(N as u32)
+            .elements(N)
             .description("x[{i}] at the start")
             .start(0.1)
-            .stored_axis(axis_place!(|s: Self, i| s.x0[i]));
+            .stored_per_element(element_place!(|s: Self, i| s.x0[i]));
         t.input("F[{i}]", F)
-            .axes(N as u32)
+            .elements(N)
             .description("force on mass {i}")
             .start(0.0)
-            .stored_axis(axis_place!(|s: Self, i| s.f[i]));
+            .stored_per_element(element_place!(|s: Self, i| s.f[i]));
         t.output("x[{i}]", X)
-            .axes(N as u32)
+            .elements(N)
             .description("position of mass {i}")
-            .initial_depends_on_per_axis(|i| vec![X0 + i])
-            .depends_on_states_per_axis(|i| vec![X + i])
-            .computed_axis(|s: &Self, i| s.x[i]);
+            .initial_depends_on_per_element(|i| {
+                let i = i as u32 + 1;
+                vec![X0 + i]
+            })
+            .depends_on_states_per_element(|i| {
+                let i = i as u32 + 1;
+                vec![X + i]
+            })
+            .computed_per_element(|s: &Self, i| s.x[i]);
         t.output("v[{i}]", V)
-            .axes(N as u32)
+            .elements(N)
             .description("speed of mass {i}")
             .derivative_of(X)
-            .initial_depends_on_per_axis(|_| Vec::new())
-            .depends_on_states_per_axis(|i| vec![V + i])
-            .computed_axis(|s: &Self, i| s.v[i]);
+            .initial_depends_on_per_element(|_| Vec::new())
+            .depends_on_states_per_element(|i| {
+                let i = i as u32 + 1;
+                vec![V + i]
+            })
+            .computed_per_element(|s: &Self, i| s.v[i]);
         t.output("a[{i}]", A)
-            .axes(N as u32)
+            .elements(N)
             .description("acceleration of mass {i}")
             .derivative_of(V)
-            .depends_on_per_axis(|i| vec![F + i])
-            .depends_on_states_per_axis(|i| vec![X + i, V + i])
-            .computed_axis(|s: &Self, i| s.a(i));
+            .depends_on_per_element(|i| {
+                let i = i as u32 + 1;
+                vec![F + i]
+            })
+            .depends_on_states_per_element(|i| {
+                let i = i as u32 + 1;
+                vec![X + i, V + i]
+            })
+            .computed_per_element(|s: &Self, i| s.a(i));
         t.output("steps", STEPS)
             .variability(Variability::Discrete)
             .description("communication steps done")
@@ -132,7 +150,7 @@ impl FmuModel for Springs {
             let name = format!("v[{}]", i + 1);
             t.internal(&name, Place::new(move |s: &Self| s.v[i], move |s: &mut Self| &mut s.v[i]));
         }
-        t.internal_integer("steps", place!(|s: Self| s.steps));
+        t.internal("steps", place!(|s: Self| s.steps));
         t
     }
 

@@ -142,3 +142,46 @@ fn a_value_reference_is_declared_once() {
     let mut t = table(true);
     t.parameter("again", 3).start(0.0).stored(place!(|m: Model| m.gain));
 }
+
+#[test]
+fn a_rule_is_of_any_type_and_checked_like_the_range() {
+    let mut t = table(true);
+    t.parameter("armed", 4)
+        .start(false)
+        .rule(|on: bool| if on { Err("cannot be armed in this test".into()) } else { Ok(()) })
+        .stored(place!(|m: Model| m.enabled));
+    let mut m = Model::default();
+    assert_eq!(t.set(&mut m, 4, false, Phase::BeforeInitialization), Ok(()));
+    let e = t.set(&mut m, 4, true, Phase::BeforeInitialization).unwrap_err().to_string();
+    assert_eq!(e, "armed = true refused: cannot be armed in this test; nothing was set");
+    assert!(!m.enabled);
+}
+
+#[test]
+#[should_panic(expected = "count: a rule of another type than the binding")]
+fn a_rule_of_another_type_than_the_binding_is_refused_at_the_declaration() {
+    let mut t = table(true);
+    t.parameter("count", 4)
+        .start(0)
+        .rule(|x: f64| if x > 0.0 { Ok(()) } else { Err("> 0".into()) })
+        .stored(place!(|m: Model| m.mode));
+}
+
+#[test]
+fn internal_elements_are_as_many_as_the_model_says() {
+    #[derive(Clone, Default)]
+    struct Three {
+        q: [f64; 3],
+    }
+    let mut t = Table::<Three>::new();
+    t.internal_elements("q", 3, element_place!(|m: Three, i| m.q[i]));
+    assert_eq!(t.state_len(), 3);
+    let mut bytes = Vec::new();
+    t.serialize(&Three { q: [1.0, 2.0, 3.0] }, &mut bytes);
+    let mut back = Three::default();
+    t.deserialize(&bytes, &mut back).unwrap();
+    assert_eq!(back.q, [1.0, 2.0, 3.0]);
+    bytes[16..24].copy_from_slice(&f64::NAN.to_le_bytes());
+    let e = t.deserialize(&bytes, &mut Three::default()).unwrap_err().to_string();
+    assert_eq!(e, "q[3] = NaN is not finite");
+}

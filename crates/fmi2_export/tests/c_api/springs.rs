@@ -7,7 +7,7 @@
 
 use fmi2_export::model_description::{problems, render};
 use fmi2_export::model_exchange::{self as me, continuous_states};
-use fmi2_export::table::{Place, Table};
+use fmi2_export::table::Table;
 use fmi2_export::types::*;
 use fmi2_export::variables::Variability;
 use fmi2_export::{element_place, place};
@@ -33,9 +33,14 @@ const F: u32 = 400; // F[i]: inputs
 const K: u32 = 500; // k[i]: fixed parameters, >= 0
 const X0: u32 = 600; // x0[i]: fixed parameters, the start positions
 
+/// The value reference of element `i` (its index, from 0) of array `base`.
+fn element(base: u32, i: usize) -> u32 {
+    base + 1 + i as u32
+}
+
 /// The value references of array `base`, element by element.
 fn array(base: u32) -> Vec<u32> {
-    (1..=N as u32).map(|i| base + i).collect()
+    (0..N).map(|i| element(base, i)).collect()
 }
 
 #[derive(Clone, Debug, PartialEq)]
@@ -88,10 +93,7 @@ impl FmuModel for Springs {
         t.parameter("k[{i}]", K)
             .elements(N)
             .min(0.0)
-            .description_per_element(|i| {
-                let i = i as u32 + 1;
-                format!("stiffness of spring {i}")
-            })
+            .description_per_element(|i| format!("stiffness of spring {}", i + 1))
             .start_per_element(|i| 10.0 * (i + 1) as f64)
             .stored_per_element(element_place!(|s: Self, i| s.k[i]));
         t.parameter("x0[{i}]", X0)
@@ -107,49 +109,30 @@ impl FmuModel for Springs {
         t.output("x[{i}]", X)
             .elements(N)
             .description("position of mass {i}")
-            .initial_depends_on_per_element(|i| {
-                let i = i as u32 + 1;
-                vec![X0 + i]
-            })
-            .depends_on_states_per_element(|i| {
-                let i = i as u32 + 1;
-                vec![X + i]
-            })
+            .initial_depends_on_per_element(|i| vec![element(X0, i)])
+            .depends_on_states_per_element(|i| vec![element(X, i)])
             .computed_per_element(|s: &Self, i| s.x[i]);
         t.output("v[{i}]", V)
             .elements(N)
             .description("speed of mass {i}")
             .derivative_of(X)
             .initial_depends_on_per_element(|_| Vec::new())
-            .depends_on_states_per_element(|i| {
-                let i = i as u32 + 1;
-                vec![V + i]
-            })
+            .depends_on_states_per_element(|i| vec![element(V, i)])
             .computed_per_element(|s: &Self, i| s.v[i]);
         t.output("a[{i}]", A)
             .elements(N)
             .description("acceleration of mass {i}")
             .derivative_of(V)
-            .depends_on_per_element(|i| {
-                let i = i as u32 + 1;
-                vec![F + i]
-            })
-            .depends_on_states_per_element(|i| {
-                let i = i as u32 + 1;
-                vec![X + i, V + i]
-            })
+            .depends_on_per_element(|i| vec![element(F, i)])
+            .depends_on_states_per_element(|i| vec![element(X, i), element(V, i)])
             .computed_per_element(|s: &Self, i| s.a(i));
         t.output("steps", STEPS)
             .variability(Variability::Discrete)
             .description("communication steps done")
             .computed(|s: &Self| s.steps);
         t.internal("t", place!(|s: Self| s.t));
-        for i in 0..N {
-            let name = format!("x[{}]", i + 1);
-            t.internal(&name, Place::new(move |s: &Self| s.x[i], move |s: &mut Self| &mut s.x[i]));
-            let name = format!("v[{}]", i + 1);
-            t.internal(&name, Place::new(move |s: &Self| s.v[i], move |s: &mut Self| &mut s.v[i]));
-        }
+        t.internal_elements("x", N, element_place!(|s: Self, i| s.x[i]));
+        t.internal_elements("v", N, element_place!(|s: Self, i| s.v[i]));
         t.internal("steps", place!(|s: Self| s.steps));
         t
     }
@@ -334,6 +317,9 @@ fn model_exchange_of_the_arrays_through_the_c_api() {
 
 #[test]
 fn a_state_saves_every_element_and_sets_are_checked_by_type() {
+    // The stored variables (m, damped, substeps, k[3], x0[3], F[3]) and the internal fields
+    // (t, x[3], v[3], steps): internal_elements declares as many as the model's arrays have.
+    assert_eq!(S::table().state_len(), 3 + 3 * N + 1 + 2 * N + 1);
     let fmu = Fmu::<S>::new("springs");
     fmu.refused(fmu.set_real(&[K + 2], &[-1.0]), &["k[2] = -1 refused: below its minimum 0; nothing was set"]);
     fmu.reset();

@@ -75,7 +75,7 @@ impl<M: ModelExchange> Instance<M> {
     /// follow, so it is discarded rather than an error: `fmi2Discard` asks a model-exchange
     /// master to retry with a smaller step (FMI 2.0, section 2.1.3). The instance keeps its
     /// earlier states and its mode, and refuses its derivatives and event indicators with
-    /// `fmi2Discard` until finite states are set ([`Instance::states_discarded`]).
+    /// `fmi2Discard` until finite states are set (`Instance::states_discarded`).
     pub fn set_continuous_states(&mut self, x: &[f64]) -> fmi2Status {
         let call = Call::SetContinuousStates;
         if let Err(e) = self.check_count("nx", x.len(), self.state_count()) {

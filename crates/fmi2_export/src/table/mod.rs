@@ -1,5 +1,5 @@
 //! The variable table of a model: every FMI variable declared once, with its metadata
-//! ([`Variable`]: what the modelDescription, the GUID and the documentation say) and its
+//! ([`Variable`](crate::Variable): what the modelDescription, the GUID and the documentation say) and its
 //! binding (where its value lives in the model data `D`).
 //!
 //! From the table alone come `fmi2Get*`/`fmi2Set*` for every type (with the range checks and

@@ -11,6 +11,9 @@
 
 #[path = "../support/conformance/mod.rs"]
 mod conformance;
+// The host is shared with the layer's own C-API tests (crates/fmi2_export/tests/c_api), which
+// use the parts this binary does not (Integer get/set, the message list's instance names).
+#[allow(dead_code)]
 #[path = "../support/fmi_host.rs"]
 mod fmi_host;
 #[path = "../support/fuzz_harness.rs"]

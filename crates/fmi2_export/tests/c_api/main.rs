@@ -12,6 +12,9 @@
 //! arguments go on the stack, hence the `cfg`).
 #![cfg(not(all(target_arch = "aarch64", target_vendor = "apple")))]
 
+// Shared with the robot's tests/fmi, which use the parts this binary does not (an initialized
+// instance in one call, warnings, terminate, real status, a value reference by name).
+#[allow(dead_code)]
 #[path = "../../../../tests/support/fmi_host.rs"]
 mod fmi_host;
 

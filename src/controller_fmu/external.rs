@@ -106,7 +106,7 @@ pub fn declare_inputs<D: 'static>(
         (VR_ACCELERATION, "acceleration", u::ANGULAR_ACCELERATION, field(|e| &e.acceleration, |e| &mut e.acceleration)),
     ] {
         t.input(&format!("reference[{{i}}].external.{what}"), vr)
-            .elements(6)
+            .elements(N_JOINTS)
             .unit(unit)
             .description_per_element(move |i| {
                 let i = i as u32 + 1;

@@ -213,7 +213,7 @@ joint angles and speeds in, driving torque of each motor out. With reference.sou
                 _ => element_place!(|m: Self, i| m.settings.stop[i]),
             };
             t.parameter(&format!("trajectory.{what}[{{i}}]"), vr)
-                .elements(6)
+                .elements(N_JOINTS)
                 .unit(u::ANGLE)
                 .description_per_element(move |i| {
                     let i = i as u32 + 1;
@@ -271,7 +271,7 @@ outputs at the step's end)")
 
         // Inputs: the robot's measurements.
         t.input("joint[{i}].angle", VR_JOINT_ANGLE)
-            .elements(6)
+            .elements(N_JOINTS)
             .unit(u::ANGLE)
             .description_per_element(|i| {
                 let i = i as u32 + 1;
@@ -280,7 +280,7 @@ outputs at the step's end)")
             .start(0.0)
             .stored_per_element(element_place!(|m: Self, i| m.joint_angle[i]));
         t.input("joint[{i}].speed", VR_JOINT_SPEED)
-            .elements(6)
+            .elements(N_JOINTS)
             .unit(u::ANGULAR_VELOCITY)
             .description_per_element(|i| {
                 let i = i as u32 + 1;
@@ -297,13 +297,13 @@ outputs at the step's end)")
             (1..=N_JOINTS as u32).flat_map(|i| [VR_JOINT_ANGLE + i, VR_JOINT_SPEED + i]).collect();
         inputs.extend(external::inputs());
         t.output("drive[{i}].torque", VR_DRIVE_TORQUE)
-            .elements(6)
+            .elements(N_JOINTS)
             .unit(u::TORQUE)
             .description_per_element(|i| { let i = i as u32 + 1; format!("driving torque for motor shaft {i} (the robot's drive[{i}].torque): inverse dynamics at the reference (rotor inertia included) through the gear, plus the friction model at the reference speed, plus PD feedback on the measured angles and speeds when they are set, after a step on the state predicted for the step's end (for a Jacobi master; control.prediction); within the drive's peak torque drive[{i}].peakTorque") })
             .depends_on(inputs)
             .computed_per_element(|m: &Self, i| m.outputs.drive_torque[i]);
         t.output("reference[{i}].angle", VR_REFERENCE_ANGLE)
-            .elements(6)
+            .elements(N_JOINTS)
             .unit(u::ANGLE)
             .description_per_element(|i| {
                 let i = i as u32 + 1;
@@ -315,7 +315,7 @@ outputs at the step's end)")
             })
             .computed_per_element(|m: &Self, i| m.outputs.reference_angle[i]);
         t.output("reference[{i}].speed", VR_REFERENCE_SPEED)
-            .elements(6)
+            .elements(N_JOINTS)
             .unit(u::ANGULAR_VELOCITY)
             .description_per_element(|i| {
                 let i = i as u32 + 1;
@@ -327,7 +327,7 @@ outputs at the step's end)")
             })
             .computed_per_element(|m: &Self, i| m.outputs.reference_speed[i]);
         t.output("tracking[{i}].error", VR_TRACKING_ERROR)
-            .elements(6)
+            .elements(N_JOINTS)
             .unit(u::ANGLE)
             .description("tracking error of J{i}: reference[{i}].angle - joint[{i}].angle")
             .depends_on_per_element(|i| {
@@ -340,10 +340,10 @@ outputs at the step's end)")
         t.internal("time", place!(|m: Self| m.time));
         t.internal("external.time", place!(|m: Self| m.external_time));
         t.internal("initialized", place!(|m: Self| m.initialized));
-        t.internal_elements("loop.angle", 6, element_place!(|m: Self, i| m.loop_state.angle[i]));
-        t.internal_elements("loop.speed", 6, element_place!(|m: Self, i| m.loop_state.speed[i]));
-        t.internal_elements("loop.held", 6, element_place!(|m: Self, i| m.loop_state.held[i]));
-        t.internal_elements("loop.torque", 6, element_place!(|m: Self, i| m.loop_state.torque[i]));
+        t.internal_elements("loop.angle", N_JOINTS, element_place!(|m: Self, i| m.loop_state.angle[i]));
+        t.internal_elements("loop.speed", N_JOINTS, element_place!(|m: Self, i| m.loop_state.speed[i]));
+        t.internal_elements("loop.held", N_JOINTS, element_place!(|m: Self, i| m.loop_state.held[i]));
+        t.internal_elements("loop.torque", N_JOINTS, element_place!(|m: Self, i| m.loop_state.torque[i]));
         t
     }
 

@@ -47,7 +47,7 @@ pub fn table() -> Table<RobotFmu> {
         .stored(place!(|m: RobotFmu| m.solver_step));
     // The start state: parameters, so that every master and SSP tool can set it.
     t.parameter("joint[{i}].initialAngle", VR_INITIAL_ANGLE)
-        .elements(6)
+        .elements(N_JOINTS)
         .unit(u::ANGLE)
         .description_per_element(|i| {
             let i = i as u32 + 1;
@@ -60,7 +60,7 @@ pub fn table() -> Table<RobotFmu> {
         .start(0.0)
         .stored_per_element(element_place!(|m: RobotFmu, i| m.initial_angle[i]));
     t.parameter("joint[{i}].initialSpeed", VR_INITIAL_SPEED)
-        .elements(6)
+        .elements(N_JOINTS)
         .unit(u::ANGULAR_VELOCITY)
         .description_per_element(|i| {
             let i = i as u32 + 1;
@@ -72,7 +72,7 @@ pub fn table() -> Table<RobotFmu> {
     // The joint state, the continuous states of model exchange: from the start state
     // (initial="calculated") on.
     t.output("joint[{i}].angle", VR_JOINT_ANGLE)
-        .elements(6)
+        .elements(N_JOINTS)
         .unit(u::ANGLE)
         .description_per_element(|i| {
             let i = i as u32 + 1;
@@ -90,7 +90,7 @@ pub fn table() -> Table<RobotFmu> {
         })
         .computed_per_element(|m: &RobotFmu, i| physical_to_controller(&m.state.q)[i]);
     t.output("joint[{i}].speed", VR_JOINT_SPEED)
-        .elements(6)
+        .elements(N_JOINTS)
         .unit(u::ANGULAR_VELOCITY)
         .description_per_element(|i| {
             let i = i as u32 + 1;
@@ -111,7 +111,7 @@ pub fn table() -> Table<RobotFmu> {
 
     // Inputs.
     t.input("drive[{i}].torque", VR_DRIVE_TORQUE)
-        .elements(6)
+        .elements(N_JOINTS)
         .unit(u::TORQUE)
         .description(
             "driving torque on motor shaft {i} as commanded; the drive delivers it within drive[{i}].peakTorque",
@@ -119,7 +119,7 @@ pub fn table() -> Table<RobotFmu> {
         .start(0.0)
         .stored_per_element(element_place!(|m: RobotFmu, i| m.drive_torque[i]));
     t.input("drive[{i}].friction", VR_DRIVE_FRICTION)
-        .elements(6)
+        .elements(N_JOINTS)
         .unit(u::TORQUE)
         .description("friction torque on motor shaft {i}, added algebraically to the driving torque (give it the sign that opposes the motion)")
         .start(0.0)
@@ -128,7 +128,7 @@ pub fn table() -> Table<RobotFmu> {
     // Computed outputs.
     outputs::declare(&mut t);
     t.output("drive[{i}].saturated", VR_DRIVE_SATURATED)
-        .elements(6)
+        .elements(N_JOINTS)
         .variability(Variability::Discrete)
         .description(
             "true while drive[{i}].torque is beyond drive[{i}].peakTorque and drive {i} delivers its peak torque \
@@ -144,8 +144,8 @@ pub fn table() -> Table<RobotFmu> {
 
     // The integrated state (`sim::State`: physical angles q, speeds v, the integrals),
     // then the clock and the modes.
-    t.internal_elements("q", 6, element_place!(|m: RobotFmu, i| m.state.q[i]));
-    t.internal_elements("v", 6, element_place!(|m: RobotFmu, i| m.state.v[i]));
+    t.internal_elements("q", N_JOINTS, element_place!(|m: RobotFmu, i| m.state.q[i]));
+    t.internal_elements("v", N_JOINTS, element_place!(|m: RobotFmu, i| m.state.v[i]));
     outputs::declare_integrated(&mut t);
     t.internal("time", place!(|m: RobotFmu| m.time));
     t.internal("initialized", place!(|m: RobotFmu| m.initialized));

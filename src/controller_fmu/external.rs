@@ -26,7 +26,7 @@
 //! | 4000 | parameter `reference.source` (Integer): 0 trajectory, 1 external |
 //! | 4011.., 4021.., 4031.. | inputs `reference[i].external.angle`, `.speed`, `.acceleration` |
 
-use crate::shared_variables::j3_note;
+use crate::shared_variables::{element, j3_note};
 use crate::units as u;
 use am100ib::control::Reference;
 use am100ib::robot::{Vec6, N_JOINTS};
@@ -59,15 +59,15 @@ impl External {
     }
 }
 
-/// The external inputs of axis `i` (1..6): angle, speed, acceleration. Outputs computed
-/// from the reference depend on them (directly, when `reference.source = 1`).
-pub fn inputs_of_axis(i: u32) -> [u32; 3] {
-    [VR_ANGLE + i, VR_SPEED + i, VR_ACCELERATION + i]
+/// The external inputs of the axis of index `i` (from 0): angle, speed, acceleration.
+/// Outputs computed from the reference depend on them (directly, when `reference.source = 1`).
+pub fn inputs_of_axis(i: usize) -> [u32; 3] {
+    [element(VR_ANGLE, i), element(VR_SPEED, i), element(VR_ACCELERATION, i)]
 }
 
 /// Every external input.
 pub fn inputs() -> Vec<u32> {
-    (1..=N_JOINTS as u32).flat_map(inputs_of_axis).collect()
+    (0..N_JOINTS).flat_map(inputs_of_axis).collect()
 }
 
 /// Declares `reference.source`, held at `source` in the model data `D`.
@@ -109,8 +109,8 @@ pub fn declare_inputs<D: 'static>(
             .elements(N_JOINTS)
             .unit(unit)
             .description_per_element(move |i| {
-                let i = i as u32 + 1;
-                format!("external reference {what} of J{i}{}{note}", j3_note(i))
+                let joint = i + 1;
+                format!("external reference {what} of J{joint}{}{note}", j3_note(joint))
             })
             .start(0.0)
             .stored_per_element(place);

@@ -49,7 +49,7 @@ mod model_exchange;
 mod settings;
 
 use crate::parameters;
-use crate::shared_variables::{j3_note, VR_DRIVE_TORQUE, VR_JOINT_ANGLE, VR_JOINT_SPEED, VR_TIME};
+use crate::shared_variables::{element, elements, j3_note, VR_DRIVE_TORQUE, VR_JOINT_ANGLE, VR_JOINT_SPEED, VR_TIME};
 use crate::units as u;
 use am100ib::control::{LoopState, Reference, SampledController, EXPERIMENT_COUNT};
 use am100ib::robot::{Vec6, N_JOINTS};
@@ -216,10 +216,10 @@ joint angles and speeds in, driving torque of each motor out. With reference.sou
                 .elements(N_JOINTS)
                 .unit(u::ANGLE)
                 .description_per_element(move |i| {
-                    let i = i as u32 + 1;
+                    let joint = i + 1;
                     format!(
-                        "{what} angle of J{i}{} when trajectory.experiment = 0 [default: experiment 1's]",
-                        j3_note(i)
+                        "{what} angle of J{joint}{} when trajectory.experiment = 0 [default: experiment 1's]",
+                        j3_note(joint)
                     )
                 })
                 .start_per_element(move |i| pose[i])
@@ -274,8 +274,8 @@ outputs at the step's end)")
             .elements(N_JOINTS)
             .unit(u::ANGLE)
             .description_per_element(|i| {
-                let i = i as u32 + 1;
-                format!("measured angle of J{i}{} (the robot's joint[{i}].angle)", j3_note(i))
+                let joint = i + 1;
+                format!("measured angle of J{joint}{} (the robot's joint[{joint}].angle)", j3_note(joint))
             })
             .start(0.0)
             .stored_per_element(element_place!(|m: Self, i| m.joint_angle[i]));
@@ -283,8 +283,8 @@ outputs at the step's end)")
             .elements(N_JOINTS)
             .unit(u::ANGULAR_VELOCITY)
             .description_per_element(|i| {
-                let i = i as u32 + 1;
-                format!("measured speed of J{i}{} (the robot's joint[{i}].speed)", j3_note(i))
+                let joint = i + 1;
+                format!("measured speed of J{joint}{} (the robot's joint[{joint}].speed)", j3_note(joint))
             })
             .start(0.0)
             .stored_per_element(element_place!(|m: Self, i| m.joint_speed[i]));
@@ -294,46 +294,37 @@ outputs at the step's end)")
         // The torque depends on every input: the measurement, and the external reference (the
         // PD acts at once on either).
         let mut inputs: Vec<u32> =
-            (1..=N_JOINTS as u32).flat_map(|i| [VR_JOINT_ANGLE + i, VR_JOINT_SPEED + i]).collect();
+            elements(VR_JOINT_ANGLE).zip(elements(VR_JOINT_SPEED)).flat_map(|(q, v)| [q, v]).collect();
         inputs.extend(external::inputs());
         t.output("drive[{i}].torque", VR_DRIVE_TORQUE)
             .elements(N_JOINTS)
             .unit(u::TORQUE)
-            .description_per_element(|i| { let i = i as u32 + 1; format!("driving torque for motor shaft {i} (the robot's drive[{i}].torque): inverse dynamics at the reference (rotor inertia included) through the gear, plus the friction model at the reference speed, plus PD feedback on the measured angles and speeds when they are set, after a step on the state predicted for the step's end (for a Jacobi master; control.prediction); within the drive's peak torque drive[{i}].peakTorque") })
+            .description("driving torque for motor shaft {i} (the robot's drive[{i}].torque): inverse dynamics at the reference (rotor inertia included) through the gear, plus the friction model at the reference speed, plus PD feedback on the measured angles and speeds when they are set, after a step on the state predicted for the step's end (for a Jacobi master; control.prediction); within the drive's peak torque drive[{i}].peakTorque")
             .depends_on(inputs)
             .computed_per_element(|m: &Self, i| m.outputs.drive_torque[i]);
         t.output("reference[{i}].angle", VR_REFERENCE_ANGLE)
             .elements(N_JOINTS)
             .unit(u::ANGLE)
             .description_per_element(|i| {
-                let i = i as u32 + 1;
-                format!("reference angle of J{i}{}", j3_note(i))
+                let joint = i + 1;
+                format!("reference angle of J{joint}{}", j3_note(joint))
             })
-            .depends_on_per_element(|i| {
-                let i = i as u32 + 1;
-                external::inputs_of_axis(i).to_vec()
-            })
+            .depends_on_per_element(|i| external::inputs_of_axis(i).to_vec())
             .computed_per_element(|m: &Self, i| m.outputs.reference_angle[i]);
         t.output("reference[{i}].speed", VR_REFERENCE_SPEED)
             .elements(N_JOINTS)
             .unit(u::ANGULAR_VELOCITY)
             .description_per_element(|i| {
-                let i = i as u32 + 1;
-                format!("reference speed of J{i}{}", j3_note(i))
+                let joint = i + 1;
+                format!("reference speed of J{joint}{}", j3_note(joint))
             })
-            .depends_on_per_element(|i| {
-                let i = i as u32 + 1;
-                external::inputs_of_axis(i).to_vec()
-            })
+            .depends_on_per_element(|i| external::inputs_of_axis(i).to_vec())
             .computed_per_element(|m: &Self, i| m.outputs.reference_speed[i]);
         t.output("tracking[{i}].error", VR_TRACKING_ERROR)
             .elements(N_JOINTS)
             .unit(u::ANGLE)
             .description("tracking error of J{i}: reference[{i}].angle - joint[{i}].angle")
-            .depends_on_per_element(|i| {
-                let i = i as u32 + 1;
-                [&[VR_JOINT_ANGLE + i][..], &external::inputs_of_axis(i)].concat()
-            })
+            .depends_on_per_element(|i| [&[element(VR_JOINT_ANGLE, i)][..], &external::inputs_of_axis(i)].concat())
             .computed_per_element(|m: &Self, i| m.outputs.tracking_error[i]);
 
         t.internal("startTime", place!(|m: Self| m.start_time));
@@ -461,12 +452,12 @@ mod tests {
         assert!(t.set(&mut m, VR_BANDWIDTH, 0.0, Before).unwrap_err().to_string().contains("control.bandwidth"));
         assert!(t.set(&mut m, VR_DWELL_AFTER, -1.0, Before).unwrap_err().to_string().contains("trajectory.dwellAfter"));
         assert!(t
-            .set(&mut m, VR_JOINT_ANGLE + 1, f64::NAN, Before)
+            .set(&mut m, element(VR_JOINT_ANGLE, 0), f64::NAN, Before)
             .unwrap_err()
             .to_string()
             .contains("joint[1].angle = NaN"));
         assert!(t
-            .set(&mut m, VR_DRIVE_TORQUE + 1, 1.0, Before)
+            .set(&mut m, element(VR_DRIVE_TORQUE, 0), 1.0, Before)
             .unwrap_err()
             .to_string()
             .contains("drive[1].torque is computed"));
@@ -478,7 +469,7 @@ mod tests {
         assert_eq!(m, ControllerFmu::new());
         // A stop pose beyond the limits is refused when initialization ends.
         t.set(&mut m, VR_EXPERIMENT, 0, Before).unwrap();
-        t.set(&mut m, VR_STOP + 5, 150f64.to_radians(), Before).unwrap();
+        t.set(&mut m, element(VR_STOP, 4), 150f64.to_radians(), Before).unwrap();
         m.values_changed();
         assert!(t.get::<f64>(&m, VR_DURATION, Before).unwrap().is_nan());
         assert!(m.exit_initialization().unwrap_err().0.contains("stop angle of joint 5"));
@@ -502,8 +493,8 @@ mod tests {
                 // A measurement a little off the reference, so that the feedback acts.
                 let reference = m.controller.as_ref().unwrap().controller().trajectory.sample(time);
                 for i in 0..6 {
-                    t.set(&mut m, VR_JOINT_ANGLE + 1 + i as u32, reference.0[i] + 1e-3, Before).unwrap();
-                    t.set(&mut m, VR_JOINT_SPEED + 1 + i as u32, reference.1[i], Before).unwrap();
+                    t.set(&mut m, element(VR_JOINT_ANGLE, i), reference.0[i] + 1e-3, Before).unwrap();
+                    t.set(&mut m, element(VR_JOINT_SPEED, i), reference.1[i], Before).unwrap();
                 }
                 m.values_changed();
                 measured.push(m.outputs.drive_torque);
@@ -527,7 +518,7 @@ mod tests {
         m.values_changed();
         m.set_start_time(0.25);
         m.exit_initialization().unwrap();
-        t.set(&mut m, VR_JOINT_ANGLE + 2, 0.1, Before).unwrap();
+        t.set(&mut m, element(VR_JOINT_ANGLE, 1), 0.1, Before).unwrap();
         m.values_changed();
         m.do_step(0.25, 0.5);
         let mut bytes = Vec::new();
@@ -557,7 +548,7 @@ mod tests {
         t.set(&mut streamed, external::VR_SOURCE, external::SOURCE_EXTERNAL, Before).unwrap();
         let start = trajectory.sample(0.0);
         for i in 0..6 {
-            t.set(&mut streamed, external::VR_ANGLE + 1 + i as u32, start.0[i], Before).unwrap();
+            t.set(&mut streamed, element(external::VR_ANGLE, i), start.0[i], Before).unwrap();
         }
         streamed.values_changed();
         streamed.set_start_time(0.0);
@@ -570,14 +561,13 @@ mod tests {
             let (angle, speed, acceleration) = trajectory.sample(time);
             let measured = angle + Vec6::repeat(1e-4 * (k as f64 * 0.01).sin());
             for (m, external) in [(&mut built_in, false), (&mut streamed, true)] {
-                for i in 0..6u32 {
-                    let j = i as usize;
-                    t.set(m, 201 + i, measured[j], Running).unwrap();
-                    t.set(m, 211 + i, speed[j], Running).unwrap();
+                for i in 0..6 {
+                    t.set(m, element(VR_JOINT_ANGLE, i), measured[i], Running).unwrap();
+                    t.set(m, element(VR_JOINT_SPEED, i), speed[i], Running).unwrap();
                     if external {
-                        t.set(m, external::VR_ANGLE + 1 + i, angle[j], Running).unwrap();
-                        t.set(m, external::VR_SPEED + 1 + i, speed[j], Running).unwrap();
-                        t.set(m, external::VR_ACCELERATION + 1 + i, acceleration[j], Running).unwrap();
+                        t.set(m, element(external::VR_ANGLE, i), angle[i], Running).unwrap();
+                        t.set(m, element(external::VR_SPEED, i), speed[i], Running).unwrap();
+                        t.set(m, element(external::VR_ACCELERATION, i), acceleration[i], Running).unwrap();
                     }
                 }
                 m.values_changed();
@@ -600,7 +590,7 @@ mod tests {
         let mut m = ControllerFmu::new();
         let e = t.set(&mut m, external::VR_SOURCE, 2, Before).unwrap_err().to_string();
         assert!(e.contains("reference.source = 2"), "{e}");
-        let e = t.set(&mut m, external::VR_ANGLE + 1, f64::INFINITY, Before).unwrap_err().to_string();
+        let e = t.set(&mut m, element(external::VR_ANGLE, 0), f64::INFINITY, Before).unwrap_err().to_string();
         assert!(e.contains("reference[1].external.angle"), "{e}");
         assert_eq!(m, ControllerFmu::new());
     }

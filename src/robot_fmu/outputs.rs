@@ -13,7 +13,7 @@
 use super::evaluation::{DriveOutputs, PoseOutputs};
 use super::model::RobotFmu;
 use super::value_references::*;
-use crate::shared_variables::{j3_note_with_physical, physical_j3_note};
+use crate::shared_variables::{element, elements, j3_note_with_physical, physical_j3_note};
 use crate::units as u;
 use am100ib::robot::{Vec6, N_JOINTS};
 use am100ib::sim::{Rate, State};
@@ -96,15 +96,17 @@ pub enum Inputs {
 }
 
 impl Inputs {
-    /// The value references, for axis `i` (1-based) of a block.
-    fn of(self, i: u32) -> Vec<u32> {
-        let axes = |base: u32| (1..=N_JOINTS as u32).map(|j| base + j).collect();
+    /// The value references, for the element of index `i` (from 0) of a block; a single
+    /// output passes 0, as the layer does, and has no axis of its own.
+    fn of(self, i: usize) -> Vec<u32> {
         match self {
             Inputs::None => Vec::new(),
-            Inputs::OwnTorque => vec![VR_DRIVE_TORQUE + i],
-            Inputs::Torques => axes(VR_DRIVE_TORQUE),
-            Inputs::Frictions => axes(VR_DRIVE_FRICTION),
-            Inputs::All => (1..=N_JOINTS as u32).flat_map(|j| [VR_DRIVE_TORQUE + j, VR_DRIVE_FRICTION + j]).collect(),
+            Inputs::OwnTorque => vec![element(VR_DRIVE_TORQUE, i)],
+            Inputs::Torques => elements(VR_DRIVE_TORQUE).collect(),
+            Inputs::Frictions => elements(VR_DRIVE_FRICTION).collect(),
+            Inputs::All => {
+                elements(VR_DRIVE_TORQUE).zip(elements(VR_DRIVE_FRICTION)).flat_map(|(t, f)| [t, f]).collect()
+            }
         }
     }
 }
@@ -132,18 +134,22 @@ pub enum States {
 }
 
 impl States {
-    /// The value references of the states output `vr` (axis `i`, 1-based, of a block)
-    /// depends on.
-    fn of(self, vr: u32, i: u32) -> Vec<u32> {
-        let axes = |base: u32, from: u32| (from..=N_JOINTS as u32).map(|j| base + j).collect::<Vec<_>>();
-        let physical = |base: u32| if i == 3 { vec![base + 2, base + 3] } else { vec![base + i] };
+    /// The value references of the states output `vr` (the element of index `i`, from 0,
+    /// of a block; a single output passes 0) depends on.
+    fn of(self, vr: u32, i: usize) -> Vec<u32> {
+        // Physical J3 (index 2) is the controller's J2 + J3 (indices 1 and 2).
+        let physical =
+            |base: u32| if i == 2 { vec![element(base, 1), element(base, 2)] } else { vec![element(base, i)] };
         match self {
             States::None => Vec::new(),
             States::Own => vec![vr],
-            States::Motion => (1..=N_JOINTS as u32).flat_map(|j| [VR_JOINT_ANGLE + j, VR_JOINT_SPEED + j]).collect(),
-            States::Angles => axes(VR_JOINT_ANGLE, 1),
-            States::Speeds => axes(VR_JOINT_SPEED, 1),
-            States::InertiaAndSpeeds => [axes(VR_JOINT_ANGLE, 2), axes(VR_JOINT_SPEED, 1)].concat(),
+            States::Motion => {
+                elements(VR_JOINT_ANGLE).zip(elements(VR_JOINT_SPEED)).flat_map(|(q, v)| [q, v]).collect()
+            }
+            States::Angles => elements(VR_JOINT_ANGLE).collect(),
+            States::Speeds => elements(VR_JOINT_SPEED).collect(),
+            // J2 to J6: every angle but the first's.
+            States::InertiaAndSpeeds => elements(VR_JOINT_ANGLE).skip(1).chain(elements(VR_JOINT_SPEED)).collect(),
             States::PhysicalAngle => physical(VR_JOINT_ANGLE),
             States::PhysicalSpeed => physical(VR_JOINT_SPEED),
         }
@@ -487,20 +493,14 @@ impl Output {
                 self.builder(t)
                     .elements(N_JOINTS)
                     .description_per_element(move |i| {
-                        let i = i as u32 + 1;
+                        let joint = i + 1;
                         description
-                            .replace("{i}", &i.to_string())
-                            .replace("{c}", &j3_note_with_physical(i))
-                            .replace("{p}", &physical_j3_note(i))
+                            .replace("{i}", &joint.to_string())
+                            .replace("{c}", &j3_note_with_physical(joint))
+                            .replace("{p}", &physical_j3_note(joint))
                     })
-                    .depends_on_per_element(move |i| {
-                        let i = i as u32 + 1;
-                        inputs.of(i)
-                    })
-                    .depends_on_states_per_element(move |i| {
-                        let i = i as u32 + 1;
-                        states.of(vr, i)
-                    })
+                    .depends_on_per_element(move |i| inputs.of(i))
+                    .depends_on_states_per_element(move |i| states.of(vr, i))
                     .computed_per_element(move |m: &RobotFmu, i| field(m.drive_outputs())[i]);
             }
             Value::Pose(f) => {

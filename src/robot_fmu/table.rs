@@ -7,7 +7,7 @@ use super::model::RobotFmu;
 use super::outputs;
 use super::value_references::*;
 use crate::parameters::{self, DEFAULT_SOLVER_STEP};
-use crate::shared_variables::j3_note_with_physical as j3_note;
+use crate::shared_variables::{element, j3_note_with_physical as j3_note};
 use crate::units as u;
 use am100ib::robot::{physical_to_controller, N_JOINTS};
 use fmi2_export::table::{Place, Table};
@@ -50,11 +50,11 @@ pub fn table() -> Table<RobotFmu> {
         .elements(N_JOINTS)
         .unit(u::ANGLE)
         .description_per_element(|i| {
-            let i = i as u32 + 1;
+            let joint = i + 1;
             format!(
-                "angle of J{i}{} at the start time; within [joint[{i}].lowerLimit, joint[{i}].upperLimit] \
+                "angle of J{joint}{} at the start time; within [joint[{joint}].lowerLimit, joint[{joint}].upperLimit] \
                  unless hardStops.enabled = false [default: the zero pose]",
-                j3_note(i)
+                j3_note(joint)
             )
         })
         .start(0.0)
@@ -63,8 +63,8 @@ pub fn table() -> Table<RobotFmu> {
         .elements(N_JOINTS)
         .unit(u::ANGULAR_VELOCITY)
         .description_per_element(|i| {
-            let i = i as u32 + 1;
-            format!("speed of J{i}{} at the start time [default: at rest]", j3_note(i))
+            let joint = i + 1;
+            format!("speed of J{joint}{} at the start time [default: at rest]", j3_note(joint))
         })
         .start(0.0)
         .stored_per_element(element_place!(|m: RobotFmu, i| m.initial_speed[i]));
@@ -75,38 +75,26 @@ pub fn table() -> Table<RobotFmu> {
         .elements(N_JOINTS)
         .unit(u::ANGLE)
         .description_per_element(|i| {
-            let i = i as u32 + 1;
-            format!("angle of J{i}{}; joint[{i}].initialAngle at the start", j3_note(i))
+            let joint = i + 1;
+            format!("angle of J{joint}{}; joint[{joint}].initialAngle at the start", j3_note(joint))
         })
         .nominal(1.0)
-        .initial_depends_on_per_element(|i| {
-            let i = i as u32 + 1;
-            vec![VR_INITIAL_ANGLE + i]
-        })
+        .initial_depends_on_per_element(|i| vec![element(VR_INITIAL_ANGLE, i)])
         .not_settable_hint("the start angle is the parameter joint[{i}].initialAngle")
-        .depends_on_states_per_element(|i| {
-            let i = i as u32 + 1;
-            vec![VR_JOINT_ANGLE + i]
-        })
+        .depends_on_states_per_element(|i| vec![element(VR_JOINT_ANGLE, i)])
         .computed_per_element(|m: &RobotFmu, i| physical_to_controller(&m.state.q)[i]);
     t.output("joint[{i}].speed", VR_JOINT_SPEED)
         .elements(N_JOINTS)
         .unit(u::ANGULAR_VELOCITY)
         .description_per_element(|i| {
-            let i = i as u32 + 1;
-            format!("speed of J{i}{}; joint[{i}].initialSpeed at the start", j3_note(i))
+            let joint = i + 1;
+            format!("speed of J{joint}{}; joint[{joint}].initialSpeed at the start", j3_note(joint))
         })
         .nominal(1.0)
         .derivative_of(VR_JOINT_ANGLE)
-        .initial_depends_on_per_element(|i| {
-            let i = i as u32 + 1;
-            vec![VR_INITIAL_SPEED + i]
-        })
+        .initial_depends_on_per_element(|i| vec![element(VR_INITIAL_SPEED, i)])
         .not_settable_hint("the start speed is the parameter joint[{i}].initialSpeed")
-        .depends_on_states_per_element(|i| {
-            let i = i as u32 + 1;
-            vec![VR_JOINT_SPEED + i]
-        })
+        .depends_on_states_per_element(|i| vec![element(VR_JOINT_SPEED, i)])
         .computed_per_element(|m: &RobotFmu, i| physical_to_controller(&m.state.v)[i]);
 
     // Inputs.
@@ -136,10 +124,7 @@ pub fn table() -> Table<RobotFmu> {
              events only, located by the drive's event indicator (indicators 7-12: the margin of \
              drive[{i}].torque to the side of drive[{i}].peakTorque it was on at the last event)",
         )
-        .depends_on_per_element(|i| {
-            let i = i as u32 + 1;
-            vec![VR_DRIVE_TORQUE + i]
-        })
+        .depends_on_per_element(|i| vec![element(VR_DRIVE_TORQUE, i)])
         .computed_per_element(|m: &RobotFmu, i| m.drives.side[i] != 0);
 
     // The integrated state (`sim::State`: physical angles q, speeds v, the integrals),

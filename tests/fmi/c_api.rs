@@ -16,9 +16,13 @@ use dummy::*;
 /// The conformance matrix of `tests/support/conformance/` (the one table of
 /// expectations, shared with the robot's `tests/fmi/robot_reliability.rs`).
 impl conformance::Subject for Dummy {
-    const REAL_INPUT: u32 = F;
+    fn real_input() -> u32 {
+        F
+    }
     const DISCARDING_INPUT: Option<f64> = Some(2.0 * HUGE_FORCE);
-    const REAL: u32 = X;
+    fn real() -> u32 {
+        X
+    }
     fn integer() -> Option<u32> {
         Some(STEPS)
     }

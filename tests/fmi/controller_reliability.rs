@@ -22,8 +22,8 @@ use fmi2_export::FmuModel;
 #[test]
 fn the_subject_value_references_are_the_named_variables() {
     let name = |vr: u32| ControllerFmu::variables().into_iter().find(|v| v.value_reference == vr).unwrap().name;
-    assert_eq!(name(ControllerFmu::REAL_INPUT), "joint[2].angle");
-    assert_eq!(name(ControllerFmu::REAL), "drive[1].torque");
+    assert_eq!(name(ControllerFmu::real_input()), "joint[2].angle");
+    assert_eq!(name(ControllerFmu::real()), "drive[1].torque");
     assert_eq!(name(ControllerFmu::integer().unwrap()), "trajectory.experiment");
 }
 

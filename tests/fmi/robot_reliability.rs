@@ -31,8 +31,8 @@ use fmi_host::{vr_of, Fmu};
 #[test]
 fn the_subject_value_references_are_the_named_variables() {
     let name = |vr: u32| RobotFmu::variables().into_iter().find(|v| v.value_reference == vr).unwrap().name;
-    assert_eq!(name(RobotFmu::REAL_INPUT), "drive[2].friction");
-    assert_eq!(name(RobotFmu::REAL), "joint[1].angle");
+    assert_eq!(name(RobotFmu::real_input()), "drive[2].friction");
+    assert_eq!(name(RobotFmu::real()), "joint[1].angle");
     assert_eq!(name(RobotFmu::boolean().unwrap()), "hardStops.enabled");
 }
 

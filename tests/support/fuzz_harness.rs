@@ -43,25 +43,46 @@ use fmi2_export::state_machine::State;
 use fmi2_export::types::*;
 use fmi2_export::{guid, FmuModel, ModelExchange};
 
-use crate::fmi_host::{callbacks, Fmu, Instantiate, Log};
+use crate::fmi_host::{callbacks, vr_of, Fmu, Instantiate, Log};
 
 /// What the harness needs to know about a model.
 pub trait Fuzzed: FmuModel + 'static {
-    /// Real inputs and values of the normal run (after every sequence, each
+    /// Real inputs (by name) and values of the normal run (after every sequence, each
     /// instance is reset and must then run like a fresh one).
-    const RUN_INPUTS: &'static [(u32, f64)];
+    const RUN_INPUTS: &'static [(&'static str, f64)];
 }
 
 impl Fuzzed for RobotFmu {
-    // drive[1..6].torque
-    const RUN_INPUTS: &'static [(u32, f64)] =
-        &[(101, 1.0), (102, -2.0), (103, 3.0), (104, -1.0), (105, 0.5), (106, -0.2)];
+    const RUN_INPUTS: &'static [(&'static str, f64)] = &[
+        ("drive[1].torque", 1.0),
+        ("drive[2].torque", -2.0),
+        ("drive[3].torque", 3.0),
+        ("drive[4].torque", -1.0),
+        ("drive[5].torque", 0.5),
+        ("drive[6].torque", -0.2),
+    ];
 }
 
 impl Fuzzed for ControllerFmu {
-    // joint[1..6].angle, joint[1].speed, joint[3].speed (measured)
-    const RUN_INPUTS: &'static [(u32, f64)] =
-        &[(201, 0.1), (202, -0.2), (203, 0.3), (204, -0.1), (205, 0.05), (206, -0.02), (211, 0.5), (213, -0.4)];
+    // The measurements.
+    const RUN_INPUTS: &'static [(&'static str, f64)] = &[
+        ("joint[1].angle", 0.1),
+        ("joint[2].angle", -0.2),
+        ("joint[3].angle", 0.3),
+        ("joint[4].angle", -0.1),
+        ("joint[5].angle", 0.05),
+        ("joint[6].angle", -0.02),
+        ("joint[1].speed", 0.5),
+        ("joint[3].speed", -0.4),
+    ];
+}
+
+/// [`Fuzzed::RUN_INPUTS`] as value references and values, looked up once per model.
+fn run_inputs<M: Fuzzed>() -> &'static RunInputs {
+    per_model::<M, RunInputs>(|| {
+        let (names, values): (Vec<&str>, Vec<f64>) = M::RUN_INPUTS.iter().copied().unzip();
+        RunInputs(names.into_iter().map(vr_of::<M>).collect(), values)
+    })
 }
 
 /// A value computed once per model type `M` (a `static` in a generic function
@@ -209,6 +230,7 @@ fn known_vrs<M: Fuzzed>() -> &'static [u32] {
 struct Known(Vec<u32>);
 struct Reals(Vec<u32>);
 struct Reference(Vec<u64>);
+struct RunInputs(Vec<u32>, Vec<f64>);
 
 /// `n` value references: known, unknown or duplicated.
 fn vrs<M: Fuzzed>(b: &mut Bytes, n: usize) -> Vec<u32> {
@@ -738,7 +760,7 @@ fn normal_run<M: Fuzzed>(c: fmi2Component) -> Vec<u64> {
         assert_eq!(api::setup_experiment::<M>(c, 0, 0.0, 0.0, 0, 0.0), fmi2OK);
         assert_eq!(api::enter_initialization_mode::<M>(c), fmi2OK);
         assert_eq!(api::exit_initialization_mode::<M>(c), fmi2OK);
-        let (vr, v): (Vec<u32>, Vec<f64>) = M::RUN_INPUTS.iter().copied().unzip();
+        let RunInputs(vr, v) = run_inputs::<M>();
         assert_eq!(api::set_real::<M>(c, vr.as_ptr(), vr.len(), v.as_ptr()), fmi2OK);
         for k in 0..10 {
             assert_eq!(api::do_step::<M>(c, k as f64 * 0.01, 0.01, 1), fmi2OK);
@@ -821,7 +843,7 @@ fn normal_run_model_exchange<M: Fuzzed + ModelExchange>(c: fmi2Component) -> Vec
         assert_eq!(api::exit_initialization_mode::<M>(c), fmi2OK);
         let mut info = fmi2EventInfo::default();
         assert_eq!(me::new_discrete_states::<M>(c, &mut info), fmi2OK);
-        let (vr, v): (Vec<u32>, Vec<f64>) = M::RUN_INPUTS.iter().copied().unzip();
+        let RunInputs(vr, v) = run_inputs::<M>();
         assert_eq!(api::set_real::<M>(c, vr.as_ptr(), vr.len(), v.as_ptr()), fmi2OK);
         assert_eq!(me::enter_continuous_time_mode::<M>(c), fmi2OK);
         assert_eq!(me::get_continuous_states::<M>(c, x.as_mut_ptr(), nx), fmi2OK);

@@ -12,7 +12,7 @@ use fanuc_am100ib::robot_fmu::RobotFmu;
 use fmi2_export::FmuModel;
 
 impl faulty::FaultInput for RobotFmu {
-    /// drive[2].friction: the robot's conformance `Subject::REAL_INPUT`
+    /// drive[2].friction: the robot's conformance `Subject::real_input()`
     /// (`tests/support/conformance/subjects.rs`), on which the walker arms the fault.
     fn fault_input() -> u32 {
         RobotFmu::variables()

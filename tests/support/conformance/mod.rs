@@ -133,33 +133,37 @@ pub const TABLE: [(&str, [E; 8]); 34] = [
 ];
 
 /// What the walker needs to know about a model.
+/// The variables are functions, so that an adapter looks them up by name.
 pub trait Subject: FmuModel {
     /// A Real input (settable in Instantiated, InitializationMode, StepComplete).
-    const REAL_INPUT: u32;
-    /// A value of [`Subject::REAL_INPUT`] that makes the next step end in
+    fn real_input() -> u32;
+    /// A value of [`Subject::real_input`] that makes the next step end in
     /// `fmi2Discard`; `None` if the model never discards a step (then
     /// `StepFailed` cannot be reached and its column is not walked).
     const DISCARDING_INPUT: Option<f64>;
     /// A readable Real variable.
-    const REAL: u32;
-    /// A readable Integer and Boolean variable, if the model has one (functions,
-    /// so that an adapter may look them up by name).
+    fn real() -> u32;
+    /// A readable Integer and Boolean variable, if the model has one.
     fn integer() -> Option<u32>;
     fn boolean() -> Option<u32>;
 }
 
-// `Faulty<M>` arms its panic on `M`'s `REAL_INPUT`.
+// `Faulty<M>` arms its panic on `M`'s `real_input()`.
 impl<M: Subject> FaultInput for M {
     fn fault_input() -> u32 {
-        M::REAL_INPUT
+        M::real_input()
     }
 }
 
 // The variable constants of `M` serve `Faulty<M>` too.
 impl<M: Subject> Subject for Faulty<M> {
-    const REAL_INPUT: u32 = M::REAL_INPUT;
+    fn real_input() -> u32 {
+        M::real_input()
+    }
     const DISCARDING_INPUT: Option<f64> = M::DISCARDING_INPUT;
-    const REAL: u32 = M::REAL;
+    fn real() -> u32 {
+        M::real()
+    }
     fn integer() -> Option<u32> {
         M::integer()
     }
@@ -186,7 +190,7 @@ pub fn in_state<M: Subject>(state: State) -> Fmu<M> {
             let discarding =
                 M::DISCARDING_INPUT.expect("StepFailed: the model never discards a step, the state cannot be reached");
             to_step_complete(&f);
-            assert_eq!(f.set_real(&[M::REAL_INPUT], &[discarding]), fmi2OK, "{}", f.last());
+            assert_eq!(f.set_real(&[M::real_input()], &[discarding]), fmi2OK, "{}", f.last());
             assert_eq!(f.advance(0.01), fmi2Discard, "{}", f.last());
         }
         State::Terminated => {
@@ -200,7 +204,7 @@ pub fn in_state<M: Subject>(state: State) -> Fmu<M> {
         }
         State::Fatal => {
             to_step_complete(&f);
-            assert_eq!(f.set_real(&[M::REAL_INPUT], &[FAULT_VALUE]), fmi2OK);
+            assert_eq!(f.set_real(&[M::real_input()], &[FAULT_VALUE]), fmi2OK);
             assert_eq!(f.advance(0.01), fmi2Fatal);
         }
         State::EventMode | State::ContinuousTimeMode => {
@@ -275,11 +279,11 @@ pub fn call<M: Subject>(c: fmi2Component, name: &str, fx: &Fixtures<M>) -> Optio
             "fmi2ExitInitializationMode" => api::exit_initialization_mode::<M>(c),
             "fmi2Terminate" => api::terminate::<M>(c),
             "fmi2Reset" => api::reset::<M>(c),
-            "fmi2GetReal" => api::get_real::<M>(c, &M::REAL, 1, r.as_mut_ptr()),
+            "fmi2GetReal" => api::get_real::<M>(c, &M::real(), 1, r.as_mut_ptr()),
             "fmi2GetInteger" => api::get_integer::<M>(c, pi, ni, i.as_mut_ptr()),
             "fmi2GetBoolean" => api::get_boolean::<M>(c, pb, nb, i.as_mut_ptr()),
             "fmi2GetString" => api::get_string::<M>(c, null(), 0, &mut s),
-            "fmi2SetReal" => api::set_real::<M>(c, &M::REAL_INPUT, 1, &0.5),
+            "fmi2SetReal" => api::set_real::<M>(c, &M::real_input(), 1, &0.5),
             "fmi2SetInteger" => api::set_integer::<M>(c, null(), 0, null()),
             "fmi2SetBoolean" => api::set_boolean::<M>(c, null(), 0, null()),
             "fmi2SetString" => api::set_string::<M>(c, null(), 0, null()),
@@ -326,10 +330,12 @@ pub fn call<M: Subject>(c: fmi2Component, name: &str, fx: &Fixtures<M>) -> Optio
                 st
             }
             "fmi2GetDirectionalDerivative" => {
-                api::get_directional_derivative::<M>(c, &M::REAL, 1, &M::REAL_INPUT, 1, &1.0, r.as_mut_ptr())
+                api::get_directional_derivative::<M>(c, &M::real(), 1, &M::real_input(), 1, &1.0, r.as_mut_ptr())
             }
-            "fmi2SetRealInputDerivatives" => api::set_real_input_derivatives::<M>(c, &M::REAL_INPUT, 1, &1, &1.0),
-            "fmi2GetRealOutputDerivatives" => api::get_real_output_derivatives::<M>(c, &M::REAL, 1, &1, r.as_mut_ptr()),
+            "fmi2SetRealInputDerivatives" => api::set_real_input_derivatives::<M>(c, &M::real_input(), 1, &1, &1.0),
+            "fmi2GetRealOutputDerivatives" => {
+                api::get_real_output_derivatives::<M>(c, &M::real(), 1, &1, r.as_mut_ptr())
+            }
             "fmi2DoStep" => api::do_step::<M>(c, time, 0.01, 0),
             "fmi2CancelStep" => api::cancel_step::<M>(c),
             "fmi2GetStatus" => api::get_status::<M>(c, fmi2DoStepStatus, &mut st),
@@ -462,7 +468,7 @@ pub fn walk<M: Subject>() -> Walked {
     if M::DISCARDING_INPUT.is_none() {
         for (input, h) in NEVER_DISCARD_PROBES {
             let f = in_state::<M>(State::StepComplete);
-            assert_eq!(f.set_real(&[M::REAL_INPUT], &[input]), fmi2OK, "{}", f.last());
+            assert_eq!(f.set_real(&[M::real_input()], &[input]), fmi2OK, "{}", f.last());
             assert_eq!(
                 f.advance(h),
                 fmi2OK,

@@ -64,7 +64,7 @@ pub const TABLE: [(&str, [E; 8]); 44] = [
     ("fmi2GetInteger",               [Null, No,   Pass, Pass, Pass, Pass, Pass, No  ]),
     ("fmi2GetBoolean",               [Null, No,   Pass, Pass, Pass, Pass, Pass, No  ]),
     ("fmi2GetString",                [Null, No,   Pass, Pass, Pass, Pass, Pass, No  ]),
-    // In ContinuousTimeMode continuous inputs only (REAL_INPUT is one).
+    // In ContinuousTimeMode continuous inputs only (real_input() is one).
     ("fmi2SetReal",                  [Null, Pass, Pass, Pass, Pass, No,   No,   No  ]),
     ("fmi2SetInteger",               [Null, Pass, Pass, Pass, No,   No,   No,   No  ]),
     ("fmi2SetBoolean",               [Null, Pass, Pass, Pass, No,   No,   No,   No  ]),
@@ -171,7 +171,7 @@ pub fn in_state<M: Subject + ModelExchange>(state: State) -> Fmu<M> {
         }
         State::Fatal => {
             to_continuous_time(&f);
-            assert_eq!(f.set_real(&[M::REAL_INPUT], &[FAULT_VALUE]), fmi2OK);
+            assert_eq!(f.set_real(&[M::real_input()], &[FAULT_VALUE]), fmi2OK);
             let mut dx = vec![0.0; counts::<M>().0];
             assert_eq!(unsafe { me::get_derivatives::<M>(f.c, dx.as_mut_ptr(), dx.len()) }, fmi2Fatal);
         }

@@ -1,8 +1,7 @@
 //! The [`Subject`] adapters of the two real models, shared by their reliability tests
 //! (`tests/fmi/robot_reliability.rs`, `tests/fmi/controller_reliability.rs`) and the walk through
-//! the shipped binaries (`tests/c_host.rs`). The functions look their variables up by name;
-//! the trait's two constants cannot (a table is not built at compile time), and those tests'
-//! `the_subject_value_references_are_the_named_variables` check which variables they are.
+//! the shipped binaries (`tests/c_host.rs`). They look their variables up by name; those
+//! tests' `the_subject_value_references_are_the_named_variables` check the look-ups.
 
 use fanuc_am100ib::controller_fmu::ControllerFmu;
 use fanuc_am100ib::robot_fmu::RobotFmu;
@@ -13,9 +12,13 @@ use crate::fmi_host::vr_of;
 impl Subject for RobotFmu {
     // drive[2].friction (also fmus/faulty/'s fault input): not limited like the driving torque
     // (drive[i].peakTorque), so a huge one makes the motion run away and the step is discarded.
-    const REAL_INPUT: u32 = 112;
+    fn real_input() -> u32 {
+        vr_of::<Self>("drive[2].friction")
+    }
     const DISCARDING_INPUT: Option<f64> = Some(1e12);
-    const REAL: u32 = 201; // joint[1].angle
+    fn real() -> u32 {
+        vr_of::<Self>("joint[1].angle")
+    }
     fn integer() -> Option<u32> {
         None
     }
@@ -25,9 +28,14 @@ impl Subject for RobotFmu {
 }
 
 impl Subject for ControllerFmu {
-    const REAL_INPUT: u32 = 202; // joint[2].angle (measured)
+    // The measured joint[2].angle.
+    fn real_input() -> u32 {
+        vr_of::<Self>("joint[2].angle")
+    }
     const DISCARDING_INPUT: Option<f64> = None; // static: every step completes
-    const REAL: u32 = 101; // drive[1].torque
+    fn real() -> u32 {
+        vr_of::<Self>("drive[1].torque")
+    }
     fn integer() -> Option<u32> {
         Some(vr_of::<Self>("trajectory.experiment"))
     }

@@ -24,9 +24,9 @@
 //! parameter values (the SSP's `.ssv`) thus parameterizes the robot and the controller's
 //! model of it alike.
 //!
-//! Value references, `base + i` for axis `i = 1..6` (the measured inputs have the
-//! value references of the robot's outputs, the torque output that of its input: both
-//! from [`crate::shared_variables`]):
+//! Value references, `base + i` for the element named `[i]`, `i = 1..6` (the code's
+//! [`element`]`(base, i - 1)`; the measured inputs have the value references of the robot's
+//! outputs, the torque output that of its input: both from [`crate::shared_variables`]):
 //!
 //! | vr | variables |
 //! |---|---|

@@ -1,4 +1,5 @@
-//! The robot FMU's value references, grouped by kind, `base + i` for axis `i = 1..6`:
+//! The robot FMU's value references, grouped by kind, `base + i` for the element named `[i]`,
+//! `i = 1..6` (the code's [`element`](crate::shared_variables::element)`(base, i - 1)`):
 //!
 //! | vr | variables |
 //! |---|---|

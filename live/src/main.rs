@@ -3,6 +3,7 @@
 //! ```text
 //! live [--port N] [--listen ADDRESS] [--speed X|max] [--no-spin] [--record PATH] [--robot FMU] [--controller FMU]
 //! live --bench SECONDS [--speed X] [--no-spin]      paced run, no server: the runner's figures (JSON)
+//! live --bench-commands N [--speed X] [--no-spin] [--no-fifo]   N jog presses over a local WebSocket: command to drive torque (JSON)
 //! live --batch N [--repeat R] [--csv PATH] [--record PATH]   experiment N as fast as possible (JSON figures)
 //! ```
 
@@ -15,9 +16,10 @@ use std::time::Instant;
 use live::closed_loop::STEP;
 use live::fmi::Unpacked;
 use live::jog::Activity;
+use live::latency::Queued;
 use live::pacing::Speed;
 use live::protocol::Command;
-use live::runner::{realtime_priority, Runner};
+use live::runner::{realtime_priority, spawn_loop, Runner};
 use live::server::{serve, Site};
 
 /// The default port: fixed, so that the URL is always the same.
@@ -26,6 +28,7 @@ const DEFAULT_PORT: u16 = 8765;
 const USAGE: &str =
     "usage: live [--port N] [--listen ADDRESS] [--speed X|max] [--no-spin] [--no-fifo] [--record PATH] [--robot FMU] [--controller FMU]
        live --bench SECONDS [--speed X] [--no-spin]
+       live --bench-commands N [--speed X] [--no-spin] [--no-fifo]
        live --batch EXPERIMENT [--repeat R] [--csv PATH] [--record PATH]
   --port N          port (default 8765), on 127.0.0.1 unless --listen
   --listen ADDRESS  listen on ADDRESS instead of 127.0.0.1 (e.g. 0.0.0.0: anyone on the network can drive the robot)
@@ -33,6 +36,8 @@ const USAGE: &str =
   --no-spin         sleep to each deadline without spinning its last 80 us
   --no-fifo         keep the loop thread at normal priority (by default it asks for SCHED_FIFO, granted to root)
   --bench SECONDS   run the loop paced for SECONDS without a server, print the runner's figures as JSON
+  --bench-commands N  serve on an ephemeral port of 127.0.0.1, press and release J1 N times from a WebSocket
+                    client as the page does, print the command to drive torque latency (p50/p95/max, us) as JSON
   --batch N         run experiment N (1..11) as fast as possible, print its figures as JSON, --csv writes the outputs
   --repeat R        with --batch: run it R times, print the fastest, the median and the slowest
   --record PATH     record the session (every step's inputs and outputs, every command) into PATH, a CSV that
@@ -48,6 +53,7 @@ struct Options {
     robot: PathBuf,
     controller: PathBuf,
     bench: Option<f64>,
+    bench_commands: Option<usize>,
     batch: Option<usize>,
     csv: Option<PathBuf>,
     record: Option<PathBuf>,
@@ -68,6 +74,7 @@ fn options() -> Result<Options, String> {
         robot: root().join("target/fmu/FanucAM100iB.fmu"),
         controller: root().join("target/fmu/FanucAM100iBController.fmu"),
         bench: None,
+        bench_commands: None,
         batch: None,
         csv: None,
         record: None,
@@ -99,6 +106,15 @@ fn options() -> Result<Options, String> {
             "--bench" => {
                 let v = value("--bench")?;
                 o.bench = Some(v.parse().ok().filter(|s: &f64| *s > 0.0).ok_or(format!("--bench {v}: seconds > 0"))?);
+            }
+            "--bench-commands" => {
+                let v = value("--bench-commands")?;
+                o.bench_commands = Some(
+                    v.parse()
+                        .ok()
+                        .filter(|n| (1..=10_000).contains(n))
+                        .ok_or(format!("--bench-commands {v}: 1..10000 presses"))?,
+                );
             }
             "--batch" => {
                 let v = value("--batch")?;
@@ -151,6 +167,10 @@ fn run() -> Result<(), String> {
     let urdf = std::fs::read_to_string(robot.dir.join("resources/FanucAM100iB.urdf"))
         .map_err(|e| format!("the robot FMU's URDF: {e}"))?;
     let mut runner = Runner::new(robot, controller, None, o.speed, o.spin)?;
+    if let Some(presses) = o.bench_commands {
+        println!("{}", live::command_bench::run(runner, presses, o.fifo)?);
+        return Ok(());
+    }
     if let Some(path) = &o.record {
         runner.record_to(path)?;
     }
@@ -167,7 +187,7 @@ fn run() -> Result<(), String> {
         }
         std::thread::sleep(std::time::Duration::from_millis(20));
     });
-    let (tx, rx) = sync_channel::<Command>(64);
+    let (tx, rx) = sync_channel::<Queued>(64);
     if let Some(seconds) = o.bench {
         runner.fifo = o.fifo && realtime_priority();
         let s = runner.run(&rx, &shared, Some(seconds))?;
@@ -185,19 +205,10 @@ fn run() -> Result<(), String> {
     let listener = TcpListener::bind(&address).map_err(|e| format!("cannot listen on {address}: {e} (--port N)"))?;
     println!("live: the pendant is at http://{address}/ (Ctrl-C stops)");
     let site = Site { assets: root().join("replay/dist"), urdf };
-    let loop_shared = shared.clone();
-    let fifo = o.fifo;
-    let looping = std::thread::Builder::new()
-        .name("real-time loop".into())
-        .spawn(move || {
-            runner.fifo = fifo && realtime_priority();
-            let r = runner.run(&rx, &loop_shared, None);
-            loop_shared.quit.store(true, Ordering::Relaxed);
-            r.and_then(|_| report_recording(&mut runner))
-        })
-        .map_err(|e| e.to_string())?;
+    let looping = spawn_loop(runner, rx, shared.clone(), o.fifo)?;
     serve(listener, shared, tx, site);
-    looping.join().map_err(|_| "the real-time loop panicked".to_string())?.map(|_| ())
+    let (mut runner, r) = looping.join().map_err(|_| "the real-time loop panicked".to_string())?;
+    r.and_then(|_| report_recording(&mut runner))
 }
 
 /// Ends the recording, if any, saying where it is.
@@ -265,9 +276,9 @@ fn batch_run(
     if let Some(path) = &record {
         runner.record_to(path)?;
     }
-    runner.command(Command::Override(100.0))?;
+    runner.command(Queued::now(Command::Override(100.0)))?;
     let t0 = Instant::now();
-    runner.command(Command::Experiment(no))?;
+    runner.command(Queued::now(Command::Experiment(no)))?;
     let mut rows = Vec::with_capacity(20_000);
     rows.push(runner.lp.sample);
     while runner.lp.jog.activity != Activity::Idle {

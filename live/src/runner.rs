@@ -1,16 +1,20 @@
 //! The real-time loop on its own thread: drains the commands (a bounded channel, never
 //! waited on), steps the closed loop, paces, and publishes what the server shows (a snapshot
 //! behind a mutex the loop only ever `try_lock`s: a server thread reading it costs the loop a
-//! skipped publication, never a wait). Nothing here allocates per step; a payload change
-//! re-instantiates both FMUs (between motions only: a long step, counted).
+//! skipped publication, never a wait). Each command comes stamped with the time the server
+//! read it; the loop measures from it to the first drive torque it changed (latency.rs).
+//! Nothing here allocates per step; a payload change re-instantiates both FMUs (between
+//! motions only: a long step, counted).
 
 use std::sync::atomic::{AtomicBool, Ordering};
 use std::sync::mpsc::Receiver;
 use std::sync::{Arc, Mutex};
+use std::time::Instant;
 
 use crate::closed_loop::{ClosedLoop, Payload, Sample, STEP};
 use crate::fmi::Unpacked;
 use crate::jog::{Activity, Stop};
+use crate::latency::{CommandLatency, Queued, Reference};
 use crate::pacing::{Figures, Pacer, Speed};
 use crate::protocol::{Command, Frame, MAX_POSITIONS};
 use crate::recording::{Entry, Recorder, Source};
@@ -46,10 +50,18 @@ pub struct Summary {
     pub steps: u64,
     /// The loop thread's CPU time over wall time since it started.
     pub cpu_share: f64,
+    /// Command to drive torque (us, latency.rs): the commands that changed the motion, and
+    /// those whose reference did not change ([`crate::latency::GIVE_UP`]) or were not kept.
+    pub command_p50: f64,
+    pub command_p95: f64,
+    pub command_max: f64,
+    pub commands: u64,
+    pub commands_unchanged: u64,
+    pub commands_dropped: u64,
 }
 
 impl Summary {
-    pub fn of(f: &Figures, rtf: f64, cpu_share: f64) -> Summary {
+    pub fn of(f: &Figures, c: &CommandLatency, rtf: f64, cpu_share: f64) -> Summary {
         Summary {
             rtf,
             compute_p50: f.compute.quantile_us(0.5),
@@ -63,6 +75,12 @@ impl Summary {
             resyncs: f.resyncs,
             steps: f.steps,
             cpu_share,
+            command_p50: c.histogram.quantile_us(0.5),
+            command_p95: c.histogram.quantile_us(0.95),
+            command_max: c.histogram.max_us(),
+            commands: c.histogram.count(),
+            commands_unchanged: c.unchanged,
+            commands_dropped: c.dropped,
         }
     }
 }
@@ -111,6 +129,8 @@ pub struct Runner {
     /// The loop thread runs under SCHED_FIFO ([`realtime_priority`]).
     pub fifo: bool,
     recorder: Option<Recorder>,
+    /// Command to drive torque.
+    pub latency: CommandLatency,
 }
 
 /// Raises the calling thread to `SCHED_FIFO` (priority 50) when allowed (root, or
@@ -120,6 +140,29 @@ pub struct Runner {
 pub fn realtime_priority() -> bool {
     let param = libc::sched_param { sched_priority: 50 };
     unsafe { libc::pthread_setschedparam(libc::pthread_self(), libc::SCHED_FIFO, &param) == 0 }
+}
+
+/// The loop's thread: joined, the runner and how its run ended.
+pub type Looping = std::thread::JoinHandle<(Runner, Result<Summary, String>)>;
+
+/// Runs `runner` on its own thread (named "real-time loop", raised to SCHED_FIFO when `fifo`
+/// and allowed) until `shared.quit`, which it sets when it ends, for whatever reason, so that
+/// the server ends too; joined, it gives the runner back with the run's figures.
+pub fn spawn_loop(
+    mut runner: Runner,
+    rx: Receiver<Queued>,
+    shared: Arc<Shared>,
+    fifo: bool,
+) -> Result<Looping, String> {
+    std::thread::Builder::new()
+        .name("real-time loop".into())
+        .spawn(move || {
+            runner.fifo = fifo && realtime_priority();
+            let r = runner.run(&rx, &shared, None);
+            shared.quit.store(true, Ordering::Relaxed);
+            (runner, r)
+        })
+        .map_err(|e| format!("the real-time loop's thread: {e}"))
 }
 
 fn cpu_seconds() -> f64 {
@@ -147,6 +190,7 @@ impl Runner {
             notice: None,
             fifo: false,
             recorder: None,
+            latency: CommandLatency::default(),
         })
     }
 
@@ -211,19 +255,40 @@ impl Runner {
         }
     }
 
-    /// Records (when recording) and applies one command at the loop's current step.
-    pub fn command(&mut self, c: Command) -> Result<(), String> {
+    /// Records (when recording) and applies one command at the loop's current step; one
+    /// that changes the pendant's activity waits for its first changed torque (latency.rs).
+    pub fn command(&mut self, queued: Queued) -> Result<(), String> {
+        let Queued { command: c, received } = queued;
         let wall = self.wall();
         if let Some(r) = &mut self.recorder {
             r.record(Entry::Command { wall, command: c });
         }
-        self.apply(c)
+        let activity = self.lp.jog.activity;
+        let before = self.reference();
+        self.apply(c)?;
+        if self.lp.jog.activity != activity {
+            self.latency.changed(received, &before);
+        }
+        Ok(())
+    }
+
+    /// The reference the next step sets on the controller (as in `Row::external`).
+    fn reference(&self) -> Reference {
+        let (q, v, a) = self.lp.jog.reference();
+        let mut r = [0.0; 18];
+        for (k, part) in [q, v, a].iter().enumerate() {
+            r[6 * k..6 * k + 6].copy_from_slice(part.as_slice());
+        }
+        r
     }
 
     /// One step of the closed loop at the pendant's clock, recorded when recording.
     pub fn step(&mut self) -> Result<(), String> {
         let wall = self.wall();
         self.lp.step(wall)?;
+        if self.latency.waiting() {
+            self.latency.stepped(Instant::now(), &self.lp.row.external);
+        }
         if let Some(r) = &mut self.recorder {
             r.record(Entry::Step(self.lp.row));
         }
@@ -288,22 +353,22 @@ impl Runner {
     }
 
     /// Runs until `shared.quit`, or for `seconds` of simulation time; the figures at the end.
-    pub fn run(&mut self, rx: &Receiver<Command>, shared: &Shared, seconds: Option<f64>) -> Result<Summary, String> {
+    pub fn run(&mut self, rx: &Receiver<Queued>, shared: &Shared, seconds: Option<f64>) -> Result<Summary, String> {
         self.pacer.restart();
         let cpu0 = cpu_seconds();
         let t0 = self.lp.sample.t;
         // The real-time factor: simulated time over wall time between the starts of the first
         // and the latest step (the same events on both clocks).
-        let mut first: Option<std::time::Instant> = None;
+        let mut first: Option<Instant> = None;
         let mut k: u64 = 0;
-        let summary = |r: &Runner, first: Option<std::time::Instant>, latest: std::time::Instant, steps: u64| {
+        let summary = |r: &Runner, first: Option<Instant>, latest: Instant, steps: u64| {
             let wall = first.map_or(0.0, |f| (latest - f).as_secs_f64());
             let rtf = if wall > 0.0 { (steps.saturating_sub(1)) as f64 * STEP / wall } else { 0.0 };
             let cpu = r.pacer.wall();
-            Summary::of(&r.pacer.figures, rtf, if cpu > 0.0 { (cpu_seconds() - cpu0) / cpu } else { 0.0 })
+            Summary::of(&r.pacer.figures, &r.latency, rtf, if cpu > 0.0 { (cpu_seconds() - cpu0) / cpu } else { 0.0 })
         };
         let mut last = Summary::default();
-        let mut latest = std::time::Instant::now();
+        let mut latest = Instant::now();
         while !shared.quit.load(Ordering::Relaxed) {
             if let Some(s) = seconds {
                 if self.lp.sample.t - t0 >= s - 1e-9 {

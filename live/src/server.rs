@@ -23,6 +23,7 @@ use serde_json::{json, Value};
 use tungstenite::{Message, WebSocket};
 
 use crate::jog::{Activity, Stop};
+use crate::latency::Queued;
 use crate::pacing::Speed;
 use crate::protocol::{self, Command, Refusal};
 use crate::runner::{Notice, Published, Shared};
@@ -43,14 +44,14 @@ pub struct Site {
 
 struct Server {
     shared: Arc<Shared>,
-    commands: SyncSender<Command>,
+    commands: SyncSender<Queued>,
     site: Site,
     operator: Mutex<Option<u64>>,
     next_id: AtomicU64,
 }
 
 /// Serves on `listener` until the loop quits (blocks).
-pub fn serve(listener: TcpListener, shared: Arc<Shared>, commands: SyncSender<Command>, site: Site) {
+pub fn serve(listener: TcpListener, shared: Arc<Shared>, commands: SyncSender<Queued>, site: Site) {
     let server = Arc::new(Server { shared, commands, site, operator: Mutex::new(None), next_id: AtomicU64::new(1) });
     listener.set_nonblocking(true).expect("a listening socket can be made non-blocking");
     while !server.shared.quit.load(Ordering::Relaxed) {
@@ -176,6 +177,8 @@ impl Server {
             }
             match ws.read() {
                 Ok(Message::Text(text)) => {
+                    // The moment the runner received the command (latency.rs measures from it).
+                    let received = Instant::now();
                     if second.elapsed() >= Duration::from_secs(1) {
                         (second, count, told) = (Instant::now(), 0, false);
                     }
@@ -193,7 +196,7 @@ impl Server {
                             }))
                         }
                     } else {
-                        Some(self.handle(text.as_str(), operator))
+                        Some(self.handle(text.as_str(), operator, received))
                     };
                     if let Some(r) = reply {
                         if ws.send(Message::text(r)).is_err() {
@@ -229,11 +232,11 @@ impl Server {
         if *op == Some(id) {
             *op = None;
             // The operator is gone: stop now (the watchdog would within 100 ms).
-            let _ = self.commands.try_send(Command::Disconnected);
+            let _ = self.commands.try_send(Queued::now(Command::Disconnected));
         }
     }
 
-    fn handle(&self, text: &str, operator: bool) -> String {
+    fn handle(&self, text: &str, operator: bool, received: Instant) -> String {
         match protocol::parse(text) {
             Err(r) => protocol::error(&r),
             Ok((c, id)) => {
@@ -243,7 +246,7 @@ impl Server {
                         message: "view only: another page is the operator".into(),
                     });
                 }
-                match self.commands.try_send(c) {
+                match self.commands.try_send(Queued { command: c, received }) {
                     Ok(()) => protocol::ack(c.kind(), id),
                     Err(TrySendError::Full(_)) => protocol::error(&Refusal {
                         of: Some(c.kind().into()),
@@ -355,7 +358,9 @@ pub fn state_json(p: &Published) -> String {
         "runner": {"rtf": f.rtf, "computeP50": f.compute_p50, "computeP99": f.compute_p99, "computeMax": f.compute_max,
                    "lateP50": f.late_p50, "lateP99": f.late_p99, "lateP999": f.late_p999, "lateMax": f.late_max,
                    "overruns": f.overruns, "resyncs": f.resyncs, "steps": f.steps, "cpuShare": f.cpu_share,
-                   "fifo": p.fifo},
+                   "fifo": p.fifo, "commandP50": f.command_p50, "commandP95": f.command_p95,
+                   "commandMax": f.command_max, "commands": f.commands,
+                   "commandsUnchanged": f.commands_unchanged, "commandsDropped": f.commands_dropped},
         "failed": p.failed,
         "recording": p.recording,
         "lastCommand": finite(p.last_command),

@@ -2,7 +2,8 @@
 //! repeatable: hold-to-run counts simulation time): a joint jog moves override x maximum
 //! speed x hold time and stops on release, a jog into a joint limit stops at the margin with
 //! its message, a lost heartbeat stops the robot, a recorded position is reached by a move,
-//! and a payload change keeps the robot where it is.
+//! a payload change keeps the robot where it is, and the command to drive torque latency is
+//! taken at the first drive torque a command changed.
 
 mod support;
 
@@ -68,7 +69,7 @@ fn no_command_for_100_ms_stops_the_robot() {
     let mut b = Bench::new("heartbeat", None);
     b.run(Some(Command::Override(50.0)), 0.01);
     let t_last = b.runner.lp.sample.t;
-    b.tx.try_send(J1P).unwrap();
+    b.tx.try_send(live::latency::Queued::now(J1P)).unwrap();
     // Step by step: when does the reference start to slow down?
     let mut slowed_at = None;
     let mut v_prev = 0.0;
@@ -201,4 +202,37 @@ fn jogging_the_wrist_through_j5_0_in_world_stops_before_any_joint_exceeds_its_ma
         }
     }
     assert!(stopped_at_the_wrist > 0, "no WORLD rotation reached the wrist singularity");
+}
+
+#[test]
+#[ignore = "needs build/fmu: run by build/test"]
+fn the_command_latency_is_measured_to_the_first_drive_torque_the_command_changed() {
+    // Two runners from the same rest: one is sent J1+, the other nothing (the counterfactual).
+    let mut b = Bench::new("latency", None);
+    let mut rest = Bench::new("latency_rest", None);
+    for x in [&mut b, &mut rest] {
+        x.run(Some(Command::Override(10.0)), 0.01);
+    }
+    assert_eq!(b.runner.latency.histogram.count(), 0, "an override changes no motion");
+    let torque = |x: &Bench| x.runner.lp.row.sample.drive_torque;
+    // The step the jog is applied in still sets the reference at rest: the same torque.
+    b.run(Some(J1P), 1e-3);
+    rest.run(None, 1e-3);
+    assert_eq!(torque(&b), torque(&rest), "the command's own step");
+    assert_eq!(b.runner.latency.histogram.count(), 0);
+    // The next one sets the jog's reference: the first changed torque, and its latency.
+    b.run(None, 1e-3);
+    rest.run(None, 1e-3);
+    assert_ne!(torque(&b)[0], torque(&rest)[0], "the step after");
+    assert_eq!(b.runner.latency.histogram.count(), 1);
+    // Held (the page's repeats change nothing: no sample), released (a sample).
+    b.hold(J1P, 0.2);
+    assert_eq!(b.runner.latency.histogram.count(), 1, "the repeats of a held jog");
+    b.run(Some(Command::Stop), 0.3);
+    let l = &b.runner.latency;
+    assert_eq!((l.histogram.count(), l.unchanged, l.dropped), (2, 0, 0));
+    assert!(l.histogram.max_us() < 100_000.0, "{} us", l.histogram.max_us());
+    let figures = b.runner.run(&b.rx, &b.shared, Some(1e-3)).unwrap();
+    assert_eq!(figures.commands, 2);
+    assert!(figures.command_p50 <= figures.command_p95 && figures.command_p95 <= figures.command_max + 1.0);
 }

@@ -27,7 +27,7 @@ fn jog_counting_allocations(record: bool) {
     b.run(Some(Command::Override(20.0)), 0.1);
     let jog = Command::Jog { frame: Frame::Joint, axis: 2, dir: 1.0 };
     for _ in 0..10 {
-        b.tx.try_send(jog).unwrap();
+        b.tx.try_send(live::latency::Queued::now(jog)).unwrap();
     }
     let mut summary = None;
     let n = allocations_in(|| summary = Some(b.runner.run(&b.rx, &b.shared, Some(2.0))));

@@ -8,6 +8,7 @@ use std::sync::Arc;
 
 use am100ib::robot::Vec6;
 use live::fmi::Unpacked;
+use live::latency::Queued;
 use live::pacing::Speed;
 use live::protocol::Command;
 use live::runner::{Runner, Shared};
@@ -24,8 +25,8 @@ fn fmu(var: &str, default: &str) -> PathBuf {
 /// rest at `q` (default: the robot's start pose), and the channel to command it.
 pub struct Bench {
     pub runner: Runner,
-    pub tx: SyncSender<Command>,
-    pub rx: Receiver<Command>,
+    pub tx: SyncSender<Queued>,
+    pub rx: Receiver<Queued>,
     pub shared: Arc<Shared>,
 }
 
@@ -45,7 +46,7 @@ impl Bench {
     /// Sends `c` and runs `seconds` of simulation.
     pub fn run(&mut self, c: Option<Command>, seconds: f64) {
         if let Some(c) = c {
-            self.tx.try_send(c).unwrap();
+            self.tx.try_send(Queued::now(c)).unwrap();
         }
         self.runner.run(&self.rx, &self.shared, Some(seconds)).unwrap();
     }

@@ -4,7 +4,8 @@
 // stop; a move or an experiment runs while the page sends its heartbeat every 40 ms.
 //
 // window.live exposes the state to tests: last (the last state message), role, errors, acks,
-// and marks: {keyDown, firstMotion} in performance.now() ms for the key-to-screen latency.
+// and marks: {keyDown, sent, firstTorque, firstMotion} in performance.now() ms for the
+// key-to-screen latency (sent: the jog handed to the WebSocket).
 
 import uPlot from "uplot";
 import uPlotCss from "uplot/dist/uPlot.min.css";
@@ -139,7 +140,9 @@ class Pendant {
       `${m.recording ? "   recording (--record)" : ""}\n` +
       `compute   p50 ${r.computeP50} us  p99 ${r.computeP99} us  max ${r.computeMax.toFixed(0)} us\n` +
       `lateness  p50 ${r.lateP50} us  p99 ${r.lateP99} us  max ${r.lateMax.toFixed(0)} us\n` +
-      `overruns ${r.overruns}   resyncs ${r.resyncs}   steps ${r.steps}   loop CPU ${(100 * r.cpuShare).toFixed(1)} %`;
+      `overruns ${r.overruns}   resyncs ${r.resyncs}   steps ${r.steps}   loop CPU ${(100 * r.cpuShare).toFixed(1)} %\n` +
+      `command to drive torque  p50 ${r.commandP50} us  p95 ${r.commandP95} us  max ${r.commandMax.toFixed(0)} us` +
+      `  (${r.commands} commands)`;
   }
 
   frame() {
@@ -161,8 +164,10 @@ class Pendant {
     if (this.held && this.held.axis === axis && this.held.dir === dir) return;
     this.held = { frame: this.frame(), axis, dir };
     this.lastPulse = performance.now();
-    this.marks.push({ keyDown: performance.now(), axis, dir });
+    const mark = { keyDown: performance.now(), axis, dir };
+    this.marks.push(mark);
     this.send({ type: "jog", frame: this.held.frame, axis, dir });
+    mark.sent = performance.now();
     this.highlight();
   }
 

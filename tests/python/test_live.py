@@ -7,6 +7,8 @@ replay test).
   naming what was wrong and change nothing; the state comes at >= 60 Hz;
 - J1+ held at 10 % for 1 s (the page's messages from a plain client) moves J1 by 10 % of its
   maximum speed times the hold; release stops it;
+- every acknowledged press and release yields one command to drive torque latency in the
+  runner's figures (a held jog's repeats none), each between 0 and 100 ms;
 - the page: loads with no console error as the operator; its J1+ button moves J1 and its
   release stops it; closing the page while a jog is held stops the robot within
   100 ms of its last command (the heartbeat); the key-to-screen latency is printed; without
@@ -160,6 +162,41 @@ def test_j1_held_at_10_percent_for_1_s_over_the_protocol_moves_a_tenth_of_its_sp
         c.close()
 
 
+def test_every_press_and_release_yields_a_command_to_drive_torque_latency(runner):
+    """The runner's figures count one latency (its read to the end of the first step whose
+    drive torque it changed) for each acknowledged press and release, none for a held jog's
+    repeats; each is a real duration, within the heartbeat's 100 ms (not a speed assertion:
+    docs/live.md gives the benchmark)."""
+    c = Client(runner)
+    try:
+        assert c.hello["role"] == "operator"
+        c.send({"type": "override", "percent": 10})
+        c.wait(lambda: c.states and not c.states[-1]["moving"], 3)
+        c.pump(0.1)
+        before = c.states[-1]["runner"]
+        presses = 6
+        for k in range(presses):
+            jog = {"type": "jog", "frame": "joint", "axis": 1, "dir": 1 if k % 2 == 0 else -1}
+            c.acks.clear()
+            c.send(jog)
+            c.pump(0.04)
+            c.send(jog)
+            c.wait(lambda: c.states[-1]["moving"], 2)
+            c.send({"type": "stop"})
+            c.wait(lambda: [a["of"] for a in c.acks] == ["jog", "jog", "stop"] and not c.states[-1]["moving"], 3)
+        c.pump(0.2)
+        after = c.states[-1]["runner"]
+        print(f"command to drive torque over {after['commands'] - before['commands']} commands: p50 "
+              f"{after['commandP50']} us, p95 {after['commandP95']} us, max {after['commandMax']:.0f} us (the runner's "
+              f"{after['commands']} so far)")
+        assert after["commands"] - before["commands"] == 2 * presses, (before, after)
+        assert (after["commandsUnchanged"], after["commandsDropped"]) == (before["commandsUnchanged"],
+                                                                            before["commandsDropped"])
+        assert 0 < after["commandP50"] <= after["commandP95"] <= after["commandMax"] + 1 < 100_000, after
+    finally:
+        c.close()
+
+
 @pytest.fixture(scope="module")
 def page(runner, browser):  # noqa: F811
     browser.get(f"http://127.0.0.1:{runner}/")
@@ -201,9 +238,10 @@ def test_the_page_jogs_j1_and_its_release_stops_it(page):
 
 
 def test_key_to_screen_latency(page):
-    """Key press to the first state message that shows a changed drive torque and the first
-    that shows motion (the benchmark figures of docs/live.md; printed, not asserted)."""
-    torque, motion = [], []
+    """Key press to the jog handed to the WebSocket, to the first state message that shows a
+    changed drive torque and to the first that shows motion (the benchmark figures of
+    docs/live.md; printed, not asserted)."""
+    torque, motion, sent = [], [], []
     for _ in range(15):
         page.execute_script("window.live.marks = []; window.live.press(1, 1)")
         time.sleep(0.12)
@@ -214,7 +252,11 @@ def test_key_to_screen_latency(page):
             torque.append(m["firstTorque"] - m["keyDown"])
         if "firstMotion" in m:
             motion.append(m["firstMotion"] - m["keyDown"])
+        sent.append(m["sent"] - m["keyDown"])
     q = lambda v, p: sorted(v)[min(len(v) - 1, int(p * len(v)))]  # noqa: E731
+    r = live(page, "last.runner")
+    print(f"key to the jog handed to the WebSocket: p50 {q(sent, 0.5):.2f} ms, max {max(sent):.2f} ms; the runner's "
+          f"command to drive torque: p50 {r['commandP50']} us, p95 {r['commandP95']} us ({r['commands']} commands)")
     print(f"key to the first state with a changed drive torque: p50 {q(torque, 0.5):.1f} ms, p95 {q(torque, 0.95):.1f} ms; "
           f"to the first state showing motion: p50 {q(motion, 0.5):.1f} ms, p95 {q(motion, 0.95):.1f} ms")
     assert len(motion) == 15

@@ -8,7 +8,8 @@ replay test).
 - J1+ held at 10 % for 1 s (the page's messages from a plain client) moves J1 by 10 % of its
   maximum speed times the hold; release stops it;
 - every acknowledged press and release yields one command to drive torque latency in the
-  runner's figures (a held jog's repeats none), each between 0 and 100 ms;
+  runner's figures (a held jog's repeats none), each between 0 and 100 ms, and
+  `live --bench-commands` counts and measures its presses and releases;
 - the page: loads with no console error as the operator; its J1+ button moves J1 and its
   release stops it; closing the page while a jog is held stops the robot within
   100 ms of its last command (the heartbeat); the key-to-screen latency is printed; without
@@ -195,6 +196,19 @@ def test_every_press_and_release_yields_a_command_to_drive_torque_latency(runner
         assert 0 < after["commandP50"] <= after["commandP95"] <= after["commandMax"] + 1 < 100_000, after
     finally:
         c.close()
+
+
+def test_the_command_bench_measures_every_press_and_release(fmu_path, controller_fmu_path):
+    """`live --bench-commands N` (docs/live.md, Figures): its own runner and a WebSocket client
+    pressing J1 N times; its JSON counts 2 N commands, each measured."""
+    out = subprocess.run([str(LIVE), "--bench-commands", "3", "--robot", str(fmu_path),
+                          "--controller", str(controller_fmu_path)], capture_output=True, text=True, timeout=60)
+    assert out.returncode == 0, out.stderr
+    b = json.loads(out.stdout)
+    print(b)
+    assert (b["presses"], b["commands"], b["commandsUnchanged"], b["commandsDropped"]) == (3, 6, 0, 0), b
+    assert 0 < b["commandP50"] <= b["commandP95"] <= b["commandMax"] + 1 < 100_000, b
+    assert 0 < b["roundTripP50"] <= b["roundTripMax"], b
 
 
 @pytest.fixture(scope="module")

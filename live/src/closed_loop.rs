@@ -130,6 +130,17 @@ fn set_reals<S: AsRef<str>>(fmu: &Unpacked, inst: &Instance, values: &[(S, f64)]
     inst.set_real(&vrs, &values.iter().map(|(_, v)| *v).collect::<Vec<_>>())
 }
 
+/// The pendant's reference as the controller's external reference inputs: angles, speeds,
+/// accelerations (the first 18 of `ControllerVrs::inputs`, as in [`Row::external`]).
+pub fn external_reference(jog: &Jog) -> [f64; 18] {
+    let (q, v, a) = jog.reference();
+    let mut r = [0.0; 18];
+    for (k, part) in [q, v, a].iter().enumerate() {
+        r[6 * k..6 * k + 6].copy_from_slice(part.as_slice());
+    }
+    r
+}
+
 fn cat<const N: usize>(parts: &[[u32; 6]]) -> [u32; N] {
     let mut out = [0; N];
     for (k, p) in parts.iter().enumerate() {
@@ -259,11 +270,9 @@ impl ClosedLoop {
         let t = self.sample.t;
         self.jog.watchdog(wall);
         // The controller: measurement y_k and reference r_k at t_k, its torque u_k.
-        let (q, v, a) = self.jog.reference();
-        for (k, part) in [q.as_slice(), v.as_slice(), a.as_slice(), &self.sample.q, &self.sample.qd].iter().enumerate()
-        {
-            self.inputs[6 * k..6 * k + 6].copy_from_slice(part);
-        }
+        self.inputs[..18].copy_from_slice(&external_reference(&self.jog));
+        self.inputs[18..24].copy_from_slice(&self.sample.q);
+        self.inputs[24..].copy_from_slice(&self.sample.qd);
         self.controller.set_real(&self.cv.inputs, &self.inputs)?;
         self.controller.get_real(&self.cv.torque, &mut self.sample.drive_torque)?;
         self.row.sample = self.sample;

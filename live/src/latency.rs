@@ -38,7 +38,8 @@ pub const PENDING: usize = 8;
 /// Steps after which a waiting command whose reference has not changed is given up.
 pub const GIVE_UP: u32 = 100;
 
-/// The pendant's external reference as set on the controller (angles, speeds, accelerations).
+/// The pendant's external reference as set on the controller (angles, speeds, accelerations:
+/// `closed_loop::external_reference`).
 pub type Reference = [f64; 18];
 
 /// A command waiting for its step: when it was read, the reference the controller was to

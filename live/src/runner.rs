@@ -11,10 +11,10 @@ use std::sync::mpsc::Receiver;
 use std::sync::{Arc, Mutex};
 use std::time::Instant;
 
-use crate::closed_loop::{ClosedLoop, Payload, Sample, STEP};
+use crate::closed_loop::{external_reference, ClosedLoop, Payload, Sample, STEP};
 use crate::fmi::Unpacked;
 use crate::jog::{Activity, Stop};
-use crate::latency::{CommandLatency, Queued, Reference};
+use crate::latency::{CommandLatency, Queued};
 use crate::pacing::{Figures, Pacer, Speed};
 use crate::protocol::{Command, Frame, MAX_POSITIONS};
 use crate::recording::{Entry, Recorder, Source};
@@ -264,22 +264,12 @@ impl Runner {
             r.record(Entry::Command { wall, command: c });
         }
         let activity = self.lp.jog.activity;
-        let before = self.reference();
+        let before = external_reference(&self.lp.jog);
         self.apply(c)?;
         if self.lp.jog.activity != activity {
             self.latency.changed(received, &before);
         }
         Ok(())
-    }
-
-    /// The reference the next step sets on the controller (as in `Row::external`).
-    fn reference(&self) -> Reference {
-        let (q, v, a) = self.lp.jog.reference();
-        let mut r = [0.0; 18];
-        for (k, part) in [q, v, a].iter().enumerate() {
-            r[6 * k..6 * k + 6].copy_from_slice(part.as_slice());
-        }
-        r
     }
 
     /// One step of the closed loop at the pendant's clock, recorded when recording.

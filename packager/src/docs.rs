@@ -185,6 +185,8 @@ pub fn esc(s: &str) -> String {
 fn start_text(v: &Variable) -> String {
     match v.start {
         None => String::new(),
+        // Quoted with its line breaks as \n (a program text), so that it stays in its table cell.
+        Some(Start::String(ref text)) => format!("{text:?}").replace('|', "\\|"),
         Some(Start::Real(x)) => {
             let si = xml_double(x);
             match v.unit.and_then(|u| u.display) {

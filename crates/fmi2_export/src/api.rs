@@ -29,7 +29,7 @@ use super::instance::Instance;
 use super::logging::{Category, Logger};
 use super::model::FmuModel;
 use super::resource::path_from_file_uri;
-use super::scalar::Scalar;
+use super::scalar::ByValue;
 use super::state_machine::{Call, Interface, State};
 use super::types::*;
 
@@ -239,12 +239,15 @@ pub unsafe fn reset<M: FmuModel>(c: fmi2Component) -> fmi2Status {
 // ---------------------------------------------------------------------------
 // Getting and setting variables
 
-unsafe fn get_scalars<M: FmuModel, T: Scalar>(
+/// The frame of every `fmi2Get*`: `vr` and `value` as slices of `nvr` (NULL refused with its
+/// name), handed to `body`.
+unsafe fn get_into<M: FmuModel, C>(
     c: fmi2Component,
     call: Call,
     vr: *const fmi2ValueReference,
     nvr: usize,
-    value: *mut T::C,
+    value: *mut C,
+    body: impl FnOnce(&mut Instance<M>, &[u32], &mut [C]) -> fmi2Status,
 ) -> fmi2Status {
     enter::<M>(
         c,
@@ -255,17 +258,19 @@ unsafe fn get_scalars<M: FmuModel, T: Scalar>(
             let Some(out) = slice_mut(value, nvr) else {
                 return inst.fail(call, format_args!("value is NULL (nvr = {nvr})"));
             };
-            inst.get_values::<T>(call, vrs, out)
+            body(inst, vrs, out)
         },
     )
 }
 
-unsafe fn set_scalars<M: FmuModel, T: Scalar>(
+/// The frame of every `fmi2Set*`, as [`get_into`].
+unsafe fn set_from<M: FmuModel, C>(
     c: fmi2Component,
     call: Call,
     vr: *const fmi2ValueReference,
     nvr: usize,
-    value: *const T::C,
+    value: *const C,
+    body: impl FnOnce(&mut Instance<M>, &[u32], &[C]) -> fmi2Status,
 ) -> fmi2Status {
     enter::<M>(
         c,
@@ -276,9 +281,29 @@ unsafe fn set_scalars<M: FmuModel, T: Scalar>(
             let Some(values) = slice(value, nvr) else {
                 return inst.fail(call, format_args!("value is NULL (nvr = {nvr})"));
             };
-            inst.set_values::<T>(call, vrs, values)
+            body(inst, vrs, values)
         },
     )
+}
+
+unsafe fn get_scalars<M: FmuModel, T: ByValue>(
+    c: fmi2Component,
+    call: Call,
+    vr: *const fmi2ValueReference,
+    nvr: usize,
+    value: *mut T::C,
+) -> fmi2Status {
+    get_into::<M, _>(c, call, vr, nvr, value, |inst, vrs, out| inst.get_values::<T>(call, vrs, out))
+}
+
+unsafe fn set_scalars<M: FmuModel, T: ByValue>(
+    c: fmi2Component,
+    call: Call,
+    vr: *const fmi2ValueReference,
+    nvr: usize,
+    value: *const T::C,
+) -> fmi2Status {
+    set_from::<M, _>(c, call, vr, nvr, value, |inst, vrs, values| inst.set_values::<T>(call, vrs, values))
 }
 
 pub unsafe fn get_real<M: FmuModel>(
@@ -335,38 +360,14 @@ pub unsafe fn set_boolean<M: FmuModel>(
     set_scalars::<M, bool>(c, Call::SetBoolean, vr, nvr, value)
 }
 
-/// There are no String variables: any value reference is unknown.
-unsafe fn no_strings<M: FmuModel>(
-    c: fmi2Component,
-    call: Call,
-    vr: *const fmi2ValueReference,
-    nvr: usize,
-    value_is_null: bool,
-) -> fmi2Status {
-    enter::<M>(
-        c,
-        call,
-        || format!("vr={}, nvr={nvr}", vr_list(vr, nvr)),
-        |inst| unsafe {
-            let Some(vrs) = slice(vr, nvr) else { return inst.fail(call, format_args!("vr is NULL (nvr = {nvr})")) };
-            match vrs.first() {
-                None => fmi2OK,
-                Some(_) if value_is_null => inst.fail(call, format_args!("value is NULL (nvr = {nvr})")),
-                Some(first) => {
-                    inst.fail(call, format_args!("unknown value reference {first} (this FMU has no String variables)"))
-                }
-            }
-        },
-    )
-}
-
 pub unsafe fn get_string<M: FmuModel>(
     c: fmi2Component,
     vr: *const fmi2ValueReference,
     nvr: usize,
     value: *mut fmi2String,
 ) -> fmi2Status {
-    no_strings::<M>(c, Call::GetString, vr, nvr, value.is_null())
+    let call = Call::GetString;
+    get_into::<M, _>(c, call, vr, nvr, value, |inst, vrs, out| inst.get_strings(call, vrs, out))
 }
 
 pub unsafe fn set_string<M: FmuModel>(
@@ -375,7 +376,13 @@ pub unsafe fn set_string<M: FmuModel>(
     nvr: usize,
     value: *const fmi2String,
 ) -> fmi2Status {
-    no_strings::<M>(c, Call::SetString, vr, nvr, value.is_null())
+    let call = Call::SetString;
+    set_from::<M, _>(c, call, vr, nvr, value, |inst, vrs, values| {
+        // Borrowed for the call only: set_strings copies each text in.
+        let texts: Vec<Option<&CStr>> =
+            values.iter().map(|&p| (!p.is_null()).then(|| unsafe { CStr::from_ptr(p) })).collect();
+        inst.set_strings(call, vrs, &texts)
+    })
 }
 
 // ---------------------------------------------------------------------------

@@ -94,6 +94,7 @@ impl Encoder {
             VarType::Real => 1,
             VarType::Integer => 2,
             VarType::Boolean => 3,
+            VarType::String => 4,
         });
         self.u8(match v.causality {
             Causality::Parameter => 1,
@@ -124,19 +125,23 @@ impl Encoder {
             }
         }
         self.str(&v.description);
-        match v.start {
+        match &v.start {
             None => self.u8(0),
             Some(Start::Real(x)) => {
                 self.u8(1);
-                self.f64(x);
+                self.f64(*x);
             }
             Some(Start::Integer(i)) => {
                 self.u8(2);
-                self.u64(i as i64 as u64);
+                self.u64(*i as i64 as u64);
             }
             Some(Start::Boolean(b)) => {
                 self.u8(3);
-                self.u8(b as u8);
+                self.u8(*b as u8);
+            }
+            Some(Start::String(text)) => {
+                self.u8(4);
+                self.str(text);
             }
         }
         self.u64(v.input_dependencies.len() as u64);

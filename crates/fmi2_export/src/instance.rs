@@ -8,6 +8,8 @@
 //! requires after `fmi2Error`; the message says so and how to go on ([`RECOVERY`]). A refused call never leaves the model half
 //! changed: a set checks every value before it writes any.
 
+use std::collections::BTreeMap;
+use std::ffi::{CStr, CString};
 use std::fmt::Display;
 use std::path::{Path, PathBuf};
 
@@ -15,7 +17,7 @@ use super::guid::snapshot_tag;
 use super::layer_state::LayerState;
 use super::logging::{Category, Logger};
 use super::model::{FmuModel, StepOutcome};
-use super::scalar::Scalar;
+use super::scalar::ByValue;
 use super::state_machine::{Call, Interface, State};
 use super::table::{Declared, Phase, Table};
 use super::types::fmi2Status;
@@ -43,6 +45,12 @@ pub struct Instance<M: FmuModel> {
     /// earlier states, so its derivatives and event indicators are refused with
     /// `fmi2Discard` too: a master that went on regardless gets no silently stale numbers.
     pub(crate) states_discarded: bool,
+    /// The text `fmi2GetString` last returned for each String variable (by value
+    /// reference), as the C string its pointer points into. Replaced only when the
+    /// variable is read again with another value, so a returned pointer stays valid until
+    /// then (FMI 2.0 asks less: until the next call of the instance); one per variable,
+    /// nothing leaks.
+    strings: BTreeMap<u32, CString>,
 }
 
 /// How a master goes on from `Error` (FMI 2.0 allows both calls there): the end of every
@@ -80,6 +88,7 @@ impl<M: FmuModel> Instance<M> {
             interface,
             nominals,
             states_discarded: false,
+            strings: BTreeMap::new(),
         }
     }
 
@@ -211,7 +220,7 @@ impl<M: FmuModel> Instance<M> {
     }
 
     /// `fmi2Get{Real,Integer,Boolean}` on checked slices (`vrs.len() == out.len()`).
-    pub fn get_values<T: Scalar>(&mut self, call: Call, vrs: &[u32], out: &mut [T::C]) -> fmi2Status {
+    pub fn get_values<T: ByValue>(&mut self, call: Call, vrs: &[u32], out: &mut [T::C]) -> fmi2Status {
         let phase = self.phase();
         for (&vr, slot) in vrs.iter().zip(out.iter_mut()) {
             let value = self.row_of_type(vr, T::TYPE).map(|row| row.get::<T>(&self.model, phase));
@@ -226,7 +235,7 @@ impl<M: FmuModel> Instance<M> {
 
     /// `fmi2Set{Real,Integer,Boolean}`: every value reference and every value is
     /// checked before any value is written, so a refused call changes nothing.
-    pub fn set_values<T: Scalar>(&mut self, call: Call, vrs: &[u32], values: &[T::C]) -> fmi2Status {
+    pub fn set_values<T: ByValue>(&mut self, call: Call, vrs: &[u32], values: &[T::C]) -> fmi2Status {
         for (&vr, &value) in vrs.iter().zip(values) {
             let checked =
                 self.settable_row(vr, T::TYPE).and_then(|row| row.check(&T::from_c(value)).map_err(|e| e.to_string()));
@@ -238,6 +247,74 @@ impl<M: FmuModel> Instance<M> {
         for (&vr, &value) in vrs.iter().zip(values) {
             let row = self.table.lookup(vr).expect("checked above");
             if let Err(msg) = row.write(&mut self.model, phase, T::from_c(value)) {
+                return self.fatal(call, format_args!("a checked value could not be written: {msg}"));
+            }
+        }
+        if !vrs.is_empty() {
+            self.model.values_changed();
+            self.report(call);
+        }
+        fmi2Status::fmi2OK
+    }
+
+    /// `fmi2GetString` on checked slices (`vrs.len() == out.len()`): each pointer is into
+    /// the instance's copy of the text ([`Instance::strings`](Self)), valid until that
+    /// variable is read again with another value or the instance is freed.
+    pub fn get_strings(&mut self, call: Call, vrs: &[u32], out: &mut [*const std::ffi::c_char]) -> fmi2Status {
+        let phase = self.phase();
+        for (&vr, slot) in vrs.iter().zip(out.iter_mut()) {
+            let row = match self.row_of_type(vr, VarType::String) {
+                Ok(row) => row,
+                Err(msg) => return self.fail(call, msg),
+            };
+            let text: String = row.get(&self.model, phase).expect("the row's type was checked");
+            let kept = match self.strings.get(&vr) {
+                Some(kept) if kept.as_bytes() == text.as_bytes() => kept,
+                _ => match CString::new(text) {
+                    Ok(c) => self.strings.entry(vr).insert_entry(c).into_mut(),
+                    Err(e) => {
+                        // A set and a restored state refuse a NUL; only a model's own
+                        // write can put one there.
+                        let msg = format!(
+                            "'{}' holds a NUL character (at byte {}), which a C string cannot",
+                            row.variable.name,
+                            e.nul_position()
+                        );
+                        return self.fail(call, msg);
+                    }
+                },
+            };
+            *slot = kept.as_ptr();
+        }
+        fmi2Status::fmi2OK
+    }
+
+    /// `fmi2SetString` on checked slices (`None`: a NULL pointer). Each text is copied in
+    /// (the instance owns it; nothing of the caller's is kept) after every value reference
+    /// and every text is checked (not NULL, UTF-8, the variable's rule): a refused call
+    /// changes nothing.
+    pub fn set_strings(&mut self, call: Call, vrs: &[u32], values: &[Option<&CStr>]) -> fmi2Status {
+        let mut texts = Vec::with_capacity(vrs.len());
+        for (k, (&vr, value)) in vrs.iter().zip(values).enumerate() {
+            let checked = self.settable_row(vr, VarType::String).and_then(|row| {
+                let name = &row.variable.name;
+                let value = value.ok_or_else(|| format!("value[{k}] for '{name}' (value reference {vr}) is NULL"))?;
+                let text = value.to_str().map_err(|e| {
+                    format!("value[{k}] for '{name}' (value reference {vr}) is not UTF-8 ({e}); nothing was set")
+                })?;
+                let text = text.to_owned();
+                row.check(&text).map_err(|e| e.to_string())?;
+                Ok(text)
+            });
+            match checked {
+                Ok(text) => texts.push(text),
+                Err(msg) => return self.fail(call, msg),
+            }
+        }
+        let phase = self.phase();
+        for (&vr, text) in vrs.iter().zip(texts) {
+            let row = self.table.lookup(vr).expect("checked above");
+            if let Err(msg) = row.write(&mut self.model, phase, text) {
                 return self.fatal(call, format_args!("a checked value could not be written: {msg}"));
             }
         }

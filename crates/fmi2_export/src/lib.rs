@@ -22,7 +22,8 @@
 //! - [`types`]: the FMI 2.0 C types.
 //! - [`variables`]: the metadata of a variable ([`Variable`]), [`table`]: a model's variable
 //!   table (metadata and bindings, from which Get/Set and FMU states come), [`Scalar`]: the
-//!   Rust types of variables (`f64`, `i32`, `bool`), one impl per FMI type.
+//!   Rust types of variables (`f64`, `i32`, `bool`, `String`), one impl per FMI type
+//!   ([`ByValue`]: the three that C passes by value).
 //! - [`model_description`]: `modelDescription.xml` rendered from the variable table, and the
 //!   FMI 2.0 rules a table must satisfy.
 //!
@@ -64,6 +65,6 @@ pub use layer_state::LayerState;
 pub use logging::{Category, Logger, UnknownCategory, LOG_CATEGORIES};
 pub use model::{EventInfo, FmuModel, ModelError, ModelExchange, ModelExchangeInfo, StepEvent, StepOutcome};
 pub use resource::{decode_file_uri, path_from_file_uri, UriError};
-pub use scalar::Scalar;
+pub use scalar::{ByValue, Scalar};
 pub use table::{RestoreError, SetError};
 pub use variables::Variable;

@@ -12,6 +12,8 @@ pub enum VarType {
     Real,
     Integer,
     Boolean,
+    /// Text (UTF-8; a parameter such as a program's text): never continuous.
+    String,
 }
 
 /// FMI 2.0 causality.
@@ -71,11 +73,12 @@ pub struct DisplayUnit {
 }
 
 /// The start value of a variable, of its type.
-#[derive(Debug, Clone, Copy, PartialEq)]
+#[derive(Debug, Clone, PartialEq)]
 pub enum Start {
     Real(f64),
     Integer(i32),
     Boolean(bool),
+    String(String),
 }
 
 /// One scalar variable of the FMU.

@@ -73,6 +73,38 @@ pub fn render_generated<M: FmuModel>(generated: Option<&str>) -> String {
     ser.indent(' ', 2);
     doc.serialize(ser).expect("the modelDescription structures always serialize");
     out.push('\n');
+    escape_attribute_whitespace(&out)
+}
+
+/// `xml` with every line feed, carriage return and tab inside an attribute value written as
+/// a character reference (`&#10;` ...): XML parsers replace these characters by spaces in an
+/// attribute (attribute-value normalization), so a String start value with line breaks (a
+/// program text) would not read back as written. quick-xml escapes only `< > & ' "`. Since
+/// it escapes the quote, an attribute value is everything between `="` and the next `"`.
+fn escape_attribute_whitespace(xml: &str) -> String {
+    let mut out = String::with_capacity(xml.len());
+    let (mut in_tag, mut in_value) = (false, false);
+    for c in xml.chars() {
+        match c {
+            '<' if !in_value => in_tag = true,
+            '>' if !in_value => in_tag = false,
+            '"' if in_tag => in_value = !in_value,
+            '\n' if in_value => {
+                out.push_str("&#10;");
+                continue;
+            }
+            '\r' if in_value => {
+                out.push_str("&#13;");
+                continue;
+            }
+            '\t' if in_value => {
+                out.push_str("&#9;");
+                continue;
+            }
+            _ => {}
+        }
+        out.push(c);
+    }
     out
 }
 
@@ -154,8 +186,8 @@ fn unit_definitions(variables: &[Variable]) -> Option<UnitDefinitions> {
 }
 
 fn scalar_variable<'a>(v: &'a Variable, index_of: &HashMap<u32, usize>) -> ScalarVariable<'a> {
-    let start_real = match v.start {
-        Some(Start::Real(x)) => Some(xml_double(x)),
+    let start_real = match &v.start {
+        Some(Start::Real(x)) => Some(xml_double(*x)),
         _ => None,
     };
     let value = match v.var_type {
@@ -177,6 +209,12 @@ fn scalar_variable<'a>(v: &'a Variable, index_of: &HashMap<u32, usize>) -> Scala
         VarType::Boolean => TypeElement::Boolean(BooleanXml {
             start: match v.start {
                 Some(Start::Boolean(b)) => Some(b),
+                _ => None,
+            },
+        }),
+        VarType::String => TypeElement::String(StringXml {
+            start: match &v.start {
+                Some(Start::String(text)) => Some(text.clone()),
                 _ => None,
             },
         }),

@@ -96,9 +96,15 @@ pub fn table_problems(variables: &[Variable]) -> Vec<String> {
                 (Start::Real(_), VarType::Real)
                     | (Start::Integer(_), VarType::Integer)
                     | (Start::Boolean(_), VarType::Boolean)
+                    | (Start::String(_), VarType::String)
             );
             if !type_ok {
                 problems.push(format!("{n}: start value is not of type {:?}", v.var_type));
+            }
+            if let Start::String(text) = start {
+                if text.contains('\0') {
+                    problems.push(format!("{n}: start text contains a NUL character, which a C string cannot hold"));
+                }
             }
             if let Start::Real(x) = start {
                 if v.min.is_some_and(|lo| *x < lo) || v.max.is_some_and(|hi| *x > hi) {

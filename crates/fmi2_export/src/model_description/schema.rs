@@ -182,6 +182,7 @@ pub(super) enum TypeElement {
     Real(RealXml),
     Integer(IntegerXml),
     Boolean(BooleanXml),
+    String(StringXml),
 }
 
 #[derive(Serialize)]
@@ -212,6 +213,14 @@ pub(super) struct IntegerXml {
 pub(super) struct BooleanXml {
     #[serde(rename = "@start", skip_serializing_if = "Option::is_none")]
     pub(super) start: Option<bool>,
+}
+
+/// Its `start` is the text as it is: the serializer escapes `<`, `&` and the quotes, and
+/// [`super::render`] the line breaks and tabs, which an XML parser would turn into spaces.
+#[derive(Serialize)]
+pub(super) struct StringXml {
+    #[serde(rename = "@start", skip_serializing_if = "Option::is_none")]
+    pub(super) start: Option<String>,
 }
 
 #[derive(Serialize)]

@@ -33,6 +33,7 @@ pub enum Binding<D> {
     Real(Slot<D, f64>),
     Integer(Slot<D, i32>),
     Boolean(Slot<D, bool>),
+    String(Slot<D, String>),
 }
 
 impl<D> Binding<D> {
@@ -45,6 +46,7 @@ impl<D> Binding<D> {
             Binding::Real(s) => stored(s),
             Binding::Integer(s) => stored(s),
             Binding::Boolean(s) => stored(s),
+            Binding::String(s) => stored(s),
         }
     }
 }

@@ -307,7 +307,7 @@ impl<'t, D: 'static> Builder<'t, D> {
             not_settable_hint,
         } = self;
         let check_start = |s: Start| {
-            assert_eq!(start_type(s), T::TYPE, "{name}: start value of another type than the binding");
+            assert_eq!(start_type(&s), T::TYPE, "{name}: start value of another type than the binding");
             s
         };
         let rule = rule.map(|r| match r.downcast::<Rule<T>>() {
@@ -331,7 +331,7 @@ impl<'t, D: 'static> Builder<'t, D> {
                     Description::Text(t) => expand(t),
                     Description::PerElement(f) => f(i),
                 },
-                start: starts.as_ref().map(|f| f(i)).or(start).map(check_start),
+                start: starts.as_ref().map(|f| f(i)).or_else(|| start.clone()).map(check_start),
                 input_dependencies: dependencies.of(i),
                 initial_dependencies: initial_dependencies.as_ref().map(|f| f(i)),
                 state_dependencies: state_dependencies.of(i),
@@ -346,10 +346,11 @@ impl<'t, D: 'static> Builder<'t, D> {
     }
 }
 
-fn start_type(s: Start) -> VarType {
+fn start_type(s: &Start) -> VarType {
     match s {
         Start::Real(_) => VarType::Real,
         Start::Integer(_) => VarType::Integer,
         Start::Boolean(_) => VarType::Boolean,
+        Start::String(_) => VarType::String,
     }
 }

@@ -71,6 +71,14 @@ pub enum RestoreError {
         /// The type it should have.
         expected: VarType,
     },
+    /// A String whose encoding is not one: its length beyond the end of the state, or
+    /// bytes that are not UTF-8.
+    BadString {
+        /// The variable's or field's name.
+        name: String,
+        /// What is wrong ("its length is 4294967296 bytes, but only 12 are left").
+        why: String,
+    },
     /// A stored value refused as a set would refuse it.
     Refused(SetError),
 }
@@ -90,6 +98,7 @@ impl std::fmt::Display for RestoreError {
                     write!(f, "{name}: {value} is not {article} {expected:?}")
                 }
             }
+            RestoreError::BadString { name, why } => write!(f, "{name}: not a String in the state: {why}"),
             RestoreError::Refused(e) => e.fmt(f),
         }
     }

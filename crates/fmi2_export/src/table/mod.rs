@@ -50,9 +50,10 @@
 //!
 //! Serialization order (the FMU-state layout): the stored values of the parameters, then the
 //! start values of outputs, then the inputs, each group in declaration order; then the internal
-//! fields in declaration order. Every value is 8 bytes (Reals as they are, Integers and Booleans
-//! as an exactly representable f64). Reordering declarations within a group changes the layout:
-//! bump the model's `STATE_FORMAT_VERSION` then.
+//! fields in declaration order. A numeric value is 8 bytes (Reals as they are, Integers and
+//! Booleans as an exactly representable f64), a String its length in bytes (u64) and its UTF-8
+//! bytes ([`Scalar`](crate::Scalar)'s encoding). Adding, removing or reordering declarations
+//! within a group changes the layout: bump the model's `STATE_FORMAT_VERSION` then.
 //!
 //! The files, each one idea: `place.rs` (where a stored value lives, [`place!`](crate::place!)),
 //! `binding.rs` (a variable's binding by type), `rows.rs` (the [`Table`] and its rows, the

@@ -60,21 +60,26 @@ impl<D: 'static, T: 'static> ElementPlace<D, T> {
 }
 
 /// A [`Place`] from one path: `place!(|m: Model| m.inputs.torque)` reads `m.inputs.torque`
-/// and writes `&mut m.inputs.torque`.
+/// and writes `&mut m.inputs.torque`. The read is a clone: a copy for the numeric types, a
+/// copy of the text for a String.
 #[macro_export]
 macro_rules! place {
     (|$m:ident : $model:ty| $($path:tt)+) => {
-        $crate::table::Place::new(move |$m: &$model| $($path)+, move |$m: &mut $model| &mut $($path)+)
+        $crate::table::Place::new(
+            move |$m: &$model| ::std::clone::Clone::clone(&$($path)+),
+            move |$m: &mut $model| &mut $($path)+,
+        )
     };
 }
 
 /// An [`ElementPlace`] from one path: `element_place!(|m: Model, i| m.inputs.torque[i])` reads
-/// `m.inputs.torque[i]` and writes `&mut m.inputs.torque[i]` for the index `i` (from 0).
+/// `m.inputs.torque[i]` and writes `&mut m.inputs.torque[i]` for the index `i` (from 0); the
+/// read is a clone, as [`place!`](crate::place!)'s.
 #[macro_export]
 macro_rules! element_place {
     (|$m:ident : $model:ty, $i:ident| $($path:tt)+) => {
         $crate::table::ElementPlace::new(
-            move |$m: &$model, $i: usize| $($path)+,
+            move |$m: &$model, $i: usize| ::std::clone::Clone::clone(&$($path)+),
             move |$m: &mut $model, $i: usize| &mut $($path)+,
         )
     };

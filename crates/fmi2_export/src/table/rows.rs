@@ -107,6 +107,7 @@ impl<D: 'static> Table<D> {
             Binding::Real(s) => Binding::Real(slot(s, inner, inner_mut)),
             Binding::Integer(s) => Binding::Integer(slot(s, inner, inner_mut)),
             Binding::Boolean(s) => Binding::Boolean(slot(s, inner, inner_mut)),
+            Binding::String(s) => Binding::String(slot(s, inner, inner_mut)),
         };
         let rows = self
             .rows

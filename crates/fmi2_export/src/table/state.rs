@@ -1,6 +1,7 @@
 //! A table's part of an FMU state: which values it saves, in which order (see the
-//! [module docs](super) for the layout), and their 8-byte encoding ([`Scalar::to_f64`]);
-//! restoring checks every stored value as a set would.
+//! [module docs](super) for the layout), and their encoding ([`Scalar::encode`]: 8 bytes for a
+//! numeric value, a length and the bytes for a String); restoring checks the layout first, then
+//! every stored value as a set would.
 
 use super::binding::{Binding, Slot, Source};
 use super::errors::RestoreError;
@@ -22,65 +23,82 @@ impl<D: 'static> Table<D> {
         stored.into_iter()
     }
 
-    /// Number of 8-byte values of an FMU state of this table.
+    /// Every saved value's binding and name, in FMU-state order.
+    fn state_bindings(&self) -> impl Iterator<Item = (&Binding<D>, &str)> {
+        let rows = self.state_rows().map(|r| (&r.binding, r.variable.name.as_str()));
+        rows.chain(self.internal.iter().map(|f| (&f.binding, f.name.as_str())))
+    }
+
+    /// Number of values of an FMU state of this table (8 bytes each when it has no String).
     pub fn state_len(&self) -> usize {
         self.rows.iter().filter(|r| r.binding.is_stored()).count() + self.internal.len()
     }
 
     /// Append the FMU state of `data` (see the module docs for the layout).
     pub fn serialize(&self, data: &D, out: &mut Vec<u8>) {
-        for row in self.state_rows() {
-            out.extend_from_slice(&row.binding.stored_f64(data).to_le_bytes());
-        }
-        for field in &self.internal {
-            out.extend_from_slice(&field.binding.stored_f64(data).to_le_bytes());
+        for (binding, _) in self.state_bindings() {
+            binding.encode(data, out);
         }
     }
 
-    /// Write an FMU state made by [`Table::serialize`] into `data`, checking every stored
-    /// value as a set would and every internal Real for finiteness. On error `data` may be
-    /// partly written: deserialize into a fresh model.
+    /// Write an FMU state made by [`Table::serialize`] into `data`, checking first that the
+    /// bytes are exactly a state of this table (each String's length within them), then
+    /// every stored value as a set would and every internal Real for finiteness. On error
+    /// `data` may be partly written: deserialize into a fresh model.
     pub fn deserialize(&self, bytes: &[u8], data: &mut D) -> Result<(), RestoreError> {
-        let expected = 8 * self.state_len();
-        if bytes.len() != expected {
-            return Err(RestoreError::Length { got: bytes.len(), expected });
+        let mut ends = Vec::with_capacity(self.state_len());
+        let mut end = 0;
+        for (binding, name) in self.state_bindings() {
+            end += binding
+                .encoded_len(&bytes[end.min(bytes.len())..])
+                .map_err(|why| RestoreError::BadString { name: name.to_owned(), why })?;
+            ends.push(end);
         }
-        let mut values = bytes.chunks_exact(8).map(|c| f64::from_le_bytes(c.try_into().expect("8-byte chunks")));
-        for row in self.state_rows() {
-            let x = values.next().expect("length checked");
-            row.binding.restore_f64(&row.variable, data, x)?;
+        if bytes.len() != end {
+            return Err(RestoreError::Length { got: bytes.len(), expected: end });
         }
-        for field in &self.internal {
-            let x = values.next().expect("length checked");
-            field.binding.restore_internal(&field.name, data, x)?;
+        let mut start = 0;
+        for (row, &end) in self.state_rows().zip(&ends) {
+            row.binding.restore(&row.variable, data, &bytes[start..end])?;
+            start = end;
+        }
+        for (field, &end) in self.internal.iter().zip(&ends[ends.len() - self.internal.len()..]) {
+            field.binding.restore_internal(&field.name, data, &bytes[start..end])?;
+            start = end;
         }
         Ok(())
     }
 }
 
-/// `x` as a value of `T`, or the error naming `name`.
-fn from_f64<T: Scalar>(name: &str, x: f64) -> Result<T, RestoreError> {
-    T::from_f64(x).ok_or_else(|| RestoreError::NotOfType { name: name.to_string(), value: x, expected: T::TYPE })
-}
-
 impl<D> Binding<D> {
-    fn stored_f64(&self, data: &D) -> f64 {
-        fn value<D, T: Scalar>(s: &Slot<D, T>, data: &D) -> f64 {
+    fn encode(&self, data: &D, out: &mut Vec<u8>) {
+        fn encode<D, T: Scalar>(s: &Slot<D, T>, data: &D, out: &mut Vec<u8>) {
             match &s.source {
-                Source::Stored(p) | Source::OutputWithStart { start: p, .. } => (p.read)(data).to_f64(),
+                Source::Stored(p) | Source::OutputWithStart { start: p, .. } => (p.read)(data).encode(out),
                 Source::Computed(_) => unreachable!("only stored values are serialized"),
             }
         }
         match self {
-            Binding::Real(s) => value(s, data),
-            Binding::Integer(s) => value(s, data),
-            Binding::Boolean(s) => value(s, data),
+            Binding::Real(s) => encode(s, data, out),
+            Binding::Integer(s) => encode(s, data, out),
+            Binding::Boolean(s) => encode(s, data, out),
+            Binding::String(s) => encode(s, data, out),
         }
     }
 
-    fn restore_f64(&self, variable: &Variable, data: &mut D, x: f64) -> Result<(), RestoreError> {
-        fn restore<D, T: Scalar>(s: &Slot<D, T>, v: &Variable, data: &mut D, x: f64) -> Result<(), RestoreError> {
-            let value = from_f64(&v.name, x)?;
+    /// The length of this binding's encoding at the start of `bytes` ([`Scalar::encoded_len`]).
+    fn encoded_len(&self, bytes: &[u8]) -> Result<usize, String> {
+        match self {
+            Binding::Real(_) => f64::encoded_len(bytes),
+            Binding::Integer(_) => i32::encoded_len(bytes),
+            Binding::Boolean(_) => bool::encoded_len(bytes),
+            Binding::String(_) => String::encoded_len(bytes),
+        }
+    }
+
+    fn restore(&self, variable: &Variable, data: &mut D, bytes: &[u8]) -> Result<(), RestoreError> {
+        fn restore<D, T: Scalar>(s: &Slot<D, T>, v: &Variable, data: &mut D, bytes: &[u8]) -> Result<(), RestoreError> {
+            let value = T::decode(&v.name, bytes)?;
             s.check(v, &value)?;
             match &s.source {
                 Source::Stored(p) | Source::OutputWithStart { start: p, .. } => *(p.write)(data) = value,
@@ -89,17 +107,18 @@ impl<D> Binding<D> {
             Ok(())
         }
         match self {
-            Binding::Real(s) => restore(s, variable, data, x),
-            Binding::Integer(s) => restore(s, variable, data, x),
-            Binding::Boolean(s) => restore(s, variable, data, x),
+            Binding::Real(s) => restore(s, variable, data, bytes),
+            Binding::Integer(s) => restore(s, variable, data, bytes),
+            Binding::Boolean(s) => restore(s, variable, data, bytes),
+            Binding::String(s) => restore(s, variable, data, bytes),
         }
     }
 
     /// An internal field's value: of its type and, for a Real, finite (no variable, no rule).
-    fn restore_internal(&self, name: &str, data: &mut D, x: f64) -> Result<(), RestoreError> {
-        fn restore<D, T: Scalar>(s: &Slot<D, T>, name: &str, data: &mut D, x: f64) -> Result<(), RestoreError> {
-            let value: T = from_f64(name, x)?;
-            if !value.is_finite() {
+    fn restore_internal(&self, name: &str, data: &mut D, bytes: &[u8]) -> Result<(), RestoreError> {
+        fn restore<D, T: Scalar>(s: &Slot<D, T>, name: &str, data: &mut D, bytes: &[u8]) -> Result<(), RestoreError> {
+            let value = T::decode(name, bytes)?;
+            if let Some(x) = value.non_finite() {
                 return Err(RestoreError::NotFinite { name: name.to_owned(), value: x });
             }
             match &s.source {
@@ -109,9 +128,10 @@ impl<D> Binding<D> {
             Ok(())
         }
         match self {
-            Binding::Real(s) => restore(s, name, data, x),
-            Binding::Integer(s) => restore(s, name, data, x),
-            Binding::Boolean(s) => restore(s, name, data, x),
+            Binding::Real(s) => restore(s, name, data, bytes),
+            Binding::Integer(s) => restore(s, name, data, bytes),
+            Binding::Boolean(s) => restore(s, name, data, bytes),
+            Binding::String(s) => restore(s, name, data, bytes),
         }
     }
 }

@@ -397,12 +397,22 @@ fn unknown_value_references_and_wrong_types() {
     fmu.refused(fmu.set_real(&[4242], &[1.0]), &["fmi2SetReal: unknown value reference 4242"]);
     let fmu = in_state(State::StepComplete);
     let mut s: fmi2String = null();
-    fmu.refused(unsafe { api::get_string::<D>(fmu.c, &X, 1, &mut s) }, &["fmi2GetString: unknown value reference 0"]);
+    fmu.refused(
+        unsafe { api::get_string::<D>(fmu.c, &X, 1, &mut s) },
+        &["fmi2GetString: value reference 0 ('x') is a Real variable, not String"],
+    );
     let fmu = in_state(State::StepComplete);
     fmu.refused(
         unsafe { api::set_string::<D>(fmu.c, &F, 1, &c"a".as_ptr()) },
-        &["fmi2SetString: unknown value reference 2"],
+        &["fmi2SetString: value reference 2 ('F') is a Real variable, not String"],
     );
+    let fmu = in_state(State::StepComplete);
+    fmu.refused(
+        unsafe { api::set_string::<D>(fmu.c, &4242, 1, &c"a".as_ptr()) },
+        &["fmi2SetString: unknown value reference 4242"],
+    );
+    let fmu = in_state(State::StepComplete);
+    fmu.refused(fmu.set_real(&[PROGRAM], &[1.0]), &["value reference 9 ('program') is a String variable, not Real"]);
 }
 
 #[test]
@@ -828,8 +838,8 @@ fn bad_serialized_states_are_refused_with_reasons() {
 
     let model_version_at = guid_at + guid::<D>().len();
     let mut bad = good.clone();
-    bad[model_version_at] = 4;
-    check(&bad, "state has model state format version 4, this FMU reads version 3");
+    bad[model_version_at] = 5;
+    check(&bad, "state has model state format version 5, this FMU reads version 4");
 
     // Bad state code in the layer fields.
     let layer_at = model_version_at + 4 + 8;

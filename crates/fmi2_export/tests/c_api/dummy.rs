@@ -1,7 +1,7 @@
 //! The smallest model of the layer's C-API tests: one mass on a spring, x'' = (F - k x - c v) / m
 //! (c = 0.5 if damped), explicit Euler in `nsub` substeps; co-simulation only. A variable of
-//! every causality and of the three types, a set rule of each numeric type, a step that
-//! discards (a huge force) and one that panics. Also walked by the root package's conformance
+//! every causality and of the four types, a set rule of each type, a step that discards (a
+//! huge force) and one that panics. Also walked by the root package's conformance
 //! matrix (tests/fmi/c_api.rs).
 
 use fmi2_export::place;
@@ -21,6 +21,12 @@ pub const DAMPED: u32 = 5; // fixed Boolean parameter
 pub const NSUB: u32 = 6; // fixed Integer parameter, >= 1
 pub const A: u32 = 7; // output, depends on F
 pub const STEPS: u32 = 8; // Integer output
+pub const PROGRAM: u32 = 9; // tunable String parameter, not blank
+
+/// The start of `program`: a text with what a TP program has that XML and C must carry
+/// (line breaks, quotes, `<`, `&`, a tab) and non-ASCII characters.
+pub const PROGRAM_START: &str =
+    "/PROG  HOME\n1: J P[1] 100% FINE ; ! \"<home>\" & back\n2:\tWAIT 0.5(sec) ; ! Grüße, 溶接 ✓\n/END\n";
 
 /// `F` at which `do_step` discards, and the one at which it panics.
 pub const HUGE_FORCE: f64 = 1e6;
@@ -38,6 +44,7 @@ pub struct Dummy {
     pub nsub: i32,
     pub a: f64,
     pub steps: i32,
+    pub program: String,
 }
 
 impl Dummy {
@@ -52,7 +59,7 @@ impl FmuModel for Dummy {
     const MODEL_NAME: &'static str = "Dummy mass-spring";
     const DESCRIPTION: &'static str = "test model";
     const VERSION: &'static str = "0.1.0";
-    const STATE_FORMAT_VERSION: u32 = 3;
+    const STATE_FORMAT_VERSION: u32 = 4; // 4: program (a String) after the parameters
 
     fn table() -> Table<Self> {
         let mut t = Table::new();
@@ -95,6 +102,12 @@ impl FmuModel for Dummy {
             .variability(Variability::Discrete)
             .description("steps of the dummy")
             .computed(|d: &Self| d.steps);
+        t.parameter("program", PROGRAM)
+            .variability(Variability::Tunable)
+            .description("a program text of the dummy (no effect on its motion)")
+            .start(PROGRAM_START.to_owned())
+            .rule(|text: String| if text.trim().is_empty() { Err("must not be blank".into()) } else { Ok(()) })
+            .stored(place!(|d: Self| d.program));
         t.internal("t", place!(|d: Self| d.t));
         t.internal("v", place!(|d: Self| d.v));
         t.internal("steps", place!(|d: Self| d.steps));
@@ -106,8 +119,19 @@ impl FmuModel for Dummy {
     }
 
     fn new() -> Self {
-        let mut d =
-            Dummy { t: 0.0, x: 0.1, v: 0.0, f: 0.0, k: 10.0, m: 1.0, damped: false, nsub: 10, a: 0.0, steps: 0 };
+        let mut d = Dummy {
+            t: 0.0,
+            x: 0.1,
+            v: 0.0,
+            f: 0.0,
+            k: 10.0,
+            m: 1.0,
+            damped: false,
+            nsub: 10,
+            a: 0.0,
+            steps: 0,
+            program: PROGRAM_START.to_owned(),
+        };
         d.a = d.accel(d.x, d.v);
         d
     }

@@ -29,6 +29,11 @@ pub trait Scalar: Clone + PartialEq + Display + Send + Sync + 'static {
     fn check_range(&self, _variable: &Variable) -> Result<(), String> {
         Ok(())
     }
+    /// The value as a refusal shows it (`Display`; a String quoted, with its line breaks
+    /// escaped, and cut after [`SHOWN_CHARS`] characters: a program text is long).
+    fn shown(&self) -> String {
+        self.to_string()
+    }
     /// `Some(x)` for a value no state may hold (a Real `x` that is not finite), checked
     /// when an internal field is restored.
     fn non_finite(&self) -> Option<f64> {
@@ -57,6 +62,9 @@ pub trait ByValue: Scalar + Copy {
     fn from_c(c: Self::C) -> Self;
     fn to_c(self) -> Self::C;
 }
+
+/// How many characters of a String a refusal shows.
+pub const SHOWN_CHARS: usize = 60;
 
 /// The 8 bytes of a numeric value as the f64 they encode.
 fn number(bytes: &[u8]) -> f64 {
@@ -197,6 +205,12 @@ impl Scalar for String {
         match self.find('\0') {
             Some(at) => Err(format!("contains a NUL character (at byte {at}), which a C string cannot hold")),
             None => Ok(()),
+        }
+    }
+    fn shown(&self) -> String {
+        match self.char_indices().nth(SHOWN_CHARS) {
+            None => format!("{self:?}"),
+            Some((cut, _)) => format!("{:?}... ({} bytes)", &self[..cut], self.len()),
         }
     }
     fn encode(&self, out: &mut Vec<u8>) {

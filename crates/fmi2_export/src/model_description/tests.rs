@@ -278,3 +278,25 @@ fn doubles_round_trip() {
 fn dummy_table_has_no_problems() {
     assert_eq!(problems::<Dummy>(), Vec::<String>::new());
 }
+
+#[test]
+fn string_variables_follow_their_rules() {
+    use Causality as C;
+    use Variability as V;
+    let text = |t: &str| Some(Start::String(t.to_owned()));
+    let string = |name: &str, c, v| Variable { var_type: VarType::String, unit: None, ..var(name, 1, c, v) };
+    let check = |v: Variable| table_problems(&[v]);
+    assert!(check(Variable { start: text("a\n<b> & \"c\""), ..string("p", C::Parameter, V::Tunable) }).is_empty());
+    assert!(check(Variable { start: text("x"), ..string("u", C::Input, V::Continuous) })
+        .iter()
+        .any(|p| p.contains("only Real variables may be continuous")));
+    assert!(check(Variable { start: text("a\0b"), ..string("p", C::Parameter, V::Fixed) })
+        .iter()
+        .any(|p| p.contains("start text contains a NUL character")));
+    assert!(check(Variable { start: Some(Start::Real(1.0)), ..string("p", C::Parameter, V::Fixed) })
+        .iter()
+        .any(|p| p.contains("start value is not of type String")));
+    assert!(check(Variable { start: text("1"), ..var("p", 1, C::Parameter, V::Fixed) })
+        .iter()
+        .any(|p| p.contains("start value is not of type Real")));
+}

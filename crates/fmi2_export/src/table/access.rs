@@ -59,7 +59,7 @@ impl<D, T: Scalar> Slot<D, T> {
     /// The checks of a set: the variable's range ([`Scalar::check_range`]), then the extra
     /// rule. The message names the variable and the value and says that nothing changed.
     pub(crate) fn check(&self, v: &Variable, value: &T) -> Result<(), SetError> {
-        let refused = |why: String| SetError::Refused { name: v.name.clone(), value: value.to_string(), why };
+        let refused = |why: String| SetError::Refused { name: v.name.clone(), value: value.shown(), why };
         value.check_range(v).map_err(refused)?;
         match &self.rule {
             Some(rule) => rule(value.clone()).map_err(refused),

@@ -21,3 +21,4 @@ mod fmi_host;
 mod calls;
 mod dummy;
 mod springs;
+mod strings;

@@ -258,7 +258,7 @@ impl<M: FmuModel> Instance<M> {
     }
 
     /// `fmi2GetString` on checked slices (`vrs.len() == out.len()`): each pointer is into
-    /// the instance's copy of the text ([`Instance::strings`](Self)), valid until that
+    /// the instance's copy of the text (its `strings`), valid until that
     /// variable is read again with another value or the instance is freed.
     pub fn get_strings(&mut self, call: Call, vrs: &[u32], out: &mut [*const std::ffi::c_char]) -> fmi2Status {
         let phase = self.phase();

@@ -30,7 +30,7 @@ pub trait Scalar: Clone + PartialEq + Display + Send + Sync + 'static {
         Ok(())
     }
     /// The value as a refusal shows it (`Display`; a String quoted, with its line breaks
-    /// escaped, and cut after [`SHOWN_CHARS`] characters: a program text is long).
+    /// escaped, and cut after 60 characters: a program text is long).
     fn shown(&self) -> String {
         self.to_string()
     }
@@ -64,7 +64,7 @@ pub trait ByValue: Scalar + Copy {
 }
 
 /// How many characters of a String a refusal shows.
-pub const SHOWN_CHARS: usize = 60;
+const SHOWN_CHARS: usize = 60;
 
 /// The 8 bytes of a numeric value as the f64 they encode.
 fn number(bytes: &[u8]) -> f64 {

@@ -208,6 +208,12 @@ fn direct_reads_and_sets_strings_with_the_same_checks() {
     assert_eq!(d.model().program, "direct");
     let e = d.set(&[(PROGRAM, String::new())]).unwrap_err().to_string();
     assert_eq!(e, r#"program = "" refused: must not be blank; nothing was set"#);
+    // A long text is cut in the message after 60 characters.
+    let e = d.set(&[(PROGRAM, " \n".repeat(50))]).unwrap_err().to_string();
+    assert_eq!(
+        e,
+        format!("program = {:?}... (100 bytes) refused: must not be blank; nothing was set", " \n".repeat(30))
+    );
     let restored = Direct::<D>::deserialize(&d.serialize(), false).unwrap();
     assert_eq!(restored.model().program, "direct");
 }

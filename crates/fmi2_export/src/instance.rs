@@ -276,7 +276,7 @@ impl<M: FmuModel> Instance<M> {
                         // A set and a restored state refuse a NUL; only a model's own
                         // write can put one there.
                         let msg = format!(
-                            "'{}' holds a NUL character (at byte {}), which a C string cannot",
+                            "'{}' holds a NUL character (at byte {}), which a C string cannot hold",
                             row.variable.name,
                             e.nul_position()
                         );

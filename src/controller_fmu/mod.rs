@@ -43,9 +43,11 @@
 //! | 3031 | `control.prediction` (Boolean): the one-step prediction after each step, for Jacobi masters |
 //! | 3100 | calculated parameter `trajectory.duration` |
 //! | 4000.. | `reference.source` and the external reference inputs (`external`) |
+//! | 5000 | `trajectory.program` (String): a TP program's text (`program`) |
 
 pub mod external;
 mod model_exchange;
+pub mod program;
 mod settings;
 
 use crate::parameters;
@@ -57,6 +59,7 @@ use external::{External, SOURCE_EXTERNAL};
 use fmi2_export::table::Table;
 use fmi2_export::{element_place, place};
 use fmi2_export::{FmuModel, ModelError, ModelExchangeInfo, StepOutcome};
+use program::Plans;
 use settings::Settings;
 pub use settings::{DEFAULT_DWELL_AFTER, DEFAULT_DWELL_BEFORE, DEFAULT_EXPERIMENT};
 
@@ -117,11 +120,13 @@ pub struct ControllerFmu {
     time: f64,
     initialized: bool,
     outputs: Outputs,
+    /// The last program planned (derived from `settings`).
+    plans: Plans,
 }
 
 impl ControllerFmu {
     fn rebuild(&mut self) {
-        self.controller = self.settings.controller().ok();
+        self.controller = self.settings.controller(&mut self.plans).ok();
         self.loop_state = self.controller.as_ref().map_or(NO_LOOP, |c| self.start_state(c));
         self.refresh_outputs();
     }
@@ -180,7 +185,8 @@ joint angles and speeds in, driving torque of each motor out. With reference.sou
     const GENERATION_TOOL: &'static str = concat!("fanuc_am100ib ", env!("CARGO_PKG_VERSION"), " (Rust)");
     // 5: reference.source, the external reference inputs and the time they were set at.
     // 6: control.prediction.
-    const STATE_FORMAT_VERSION: u32 = 6;
+    // 7: trajectory.program (a String) after the outputs' declarations.
+    const STATE_FORMAT_VERSION: u32 = 7;
     // No states and no events: `fmi2CompletedIntegratorStep` has nothing to do.
     const MODEL_EXCHANGE: Option<ModelExchangeInfo> =
         Some(ModelExchangeInfo { event_indicators: 0, completed_integrator_step_not_needed: true });
@@ -327,6 +333,10 @@ outputs at the step's end)")
             .depends_on_per_element(|i| [&[element(VR_JOINT_ANGLE, i)][..], &external::inputs_of_axis(i)].concat())
             .computed_per_element(|m: &Self, i| m.outputs.tracking_error[i]);
 
+        // Declared after the others so that the existing variables keep their places in the
+        // modelDescription (ModelStructure indices) and the FMU state.
+        program::declare(&mut t, place!(|m: Self| m.settings.program));
+
         t.internal("startTime", place!(|m: Self| m.start_time));
         t.internal("time", place!(|m: Self| m.time));
         t.internal("external.time", place!(|m: Self| m.external_time));
@@ -340,7 +350,7 @@ outputs at the step's end)")
 
     fn default_experiment() -> (f64, f64, f64) {
         let stop = Settings::default()
-            .controller()
+            .controller(&mut Plans::default())
             .expect("the default settings are valid")
             .controller()
             .trajectory
@@ -362,6 +372,7 @@ outputs at the step's end)")
             time: 0.0,
             initialized: false,
             outputs: Outputs::NAN,
+            plans: Plans::default(),
         };
         m.rebuild();
         m
@@ -388,8 +399,15 @@ outputs at the step's end)")
         self.rebuild();
     }
 
+    fn report(&mut self, log: &mut dyn FnMut(&dyn std::fmt::Display)) {
+        self.plans.report(log);
+    }
+
     fn exit_initialization(&mut self) -> Result<(), ModelError> {
-        self.settings.controller().map_err(ModelError)?;
+        self.settings.controller(&mut self.plans).map_err(ModelError)?;
+        if program::is_given(&self.settings.program) {
+            self.plans.to_report();
+        }
         self.rebuild();
         self.initialized = true;
         Ok(())
@@ -410,7 +428,7 @@ outputs at the step's end)")
     }
 
     fn restored(&mut self) -> Result<(), ModelError> {
-        self.controller = match self.settings.controller() {
+        self.controller = match self.settings.controller(&mut self.plans) {
             Ok(c) => Some(c),
             Err(e) if self.initialized => return Err(ModelError(e)),
             Err(_) => None,
@@ -582,6 +600,38 @@ mod tests {
         // The carried-on reference misses jerk * h^3 / 6 in angle and jerk * h^2 / 2 in
         // speed: a few mN.m through the gains at the peak jerk of experiment 1.
         assert!(worst_after_step > 0.0 && worst_after_step < 0.05, "{worst_after_step} N.m");
+    }
+
+    const WELD: &str = include_str!("../../examples/programs/weld.ls");
+
+    #[test]
+    fn a_program_is_the_trajectory_between_the_dwells_and_its_notes_are_logged_once() {
+        let t = ControllerFmu::table();
+        let mut m = ControllerFmu::new();
+        t.set(&mut m, program::VR_PROGRAM, WELD.to_owned(), Before).unwrap();
+        m.values_changed();
+        m.set_start_time(0.0);
+        m.exit_initialization().unwrap();
+        let plan = m.controller.as_ref().unwrap().controller().trajectory.plan().expect("a program").clone();
+        let duration: f64 = t.get(&m, VR_DURATION, Before).unwrap();
+        assert_eq!(duration, DEFAULT_DWELL_BEFORE + plan.duration() + DEFAULT_DWELL_AFTER);
+        let mut logged = Vec::new();
+        m.report(&mut |w| logged.push(w.to_string()));
+        assert!(logged.iter().any(|w| w.contains("PAYLOAD")), "{logged:?}");
+        m.report(&mut |w| panic!("logged twice: {w}"));
+    }
+
+    #[test]
+    fn a_program_that_cannot_be_planned_is_refused_when_initialization_ends() {
+        let t = ControllerFmu::table();
+        let mut m = ControllerFmu::new();
+        // P[4] 3 m away: out of reach.
+        let far = WELD.replacen("X =   700.000  mm,\tY =    50.000", "X =  3700.000  mm,\tY =    50.000", 1);
+        assert_ne!(far, WELD);
+        t.set(&mut m, program::VR_PROGRAM, far, Before).unwrap();
+        m.values_changed();
+        let e = m.exit_initialization().unwrap_err().0;
+        assert!(e.starts_with("trajectory.program line 9: "), "{e}");
     }
 
     #[test]

@@ -3,6 +3,7 @@
 //! messages a master sees.
 
 use super::external::SOURCE_TRAJECTORY;
+use super::program::{self, Plans};
 use crate::parameters::{check_inertia_matrix, DEFAULT_SOLVER_STEP};
 use am100ib::control::{experiment, max_speeds, DEFAULT_BANDWIDTH_HZ};
 use am100ib::control::{ComputedTorque, Controller, Gains, Predictor, SampledController, Trajectory};
@@ -31,6 +32,9 @@ pub struct Settings {
     pub reference_source: i32,
     /// The robot's parameters as set: the controller's model of the robot.
     pub robot: RobotParams,
+    /// `trajectory.program`: a TP program's text, or "" (no program: `experiment` or
+    /// `start`/`stop`).
+    pub program: String,
 }
 
 impl Default for Settings {
@@ -47,24 +51,20 @@ impl Default for Settings {
             prediction: true,
             reference_source: SOURCE_TRAJECTORY,
             robot: RobotParams::default(),
+            program: String::new(),
         }
     }
 }
 
 impl Settings {
     /// The controller these settings describe, its robot model built from the robot's
-    /// parameters as set: refuses what the robot FMU refuses of them (with its messages) and
-    /// poses outside the joint limits.
-    pub fn controller(&self) -> Result<SampledController, String> {
+    /// parameters as set: refuses what the robot FMU refuses of them (with its messages),
+    /// poses outside the joint limits and a program that cannot be planned (the plan taken
+    /// from `plans` when it was made of the same text and parameters).
+    pub fn controller(&self, plans: &mut Plans) -> Result<SampledController, String> {
         let params = &self.robot;
         params.validate().map_err(|e| e.to_string())?;
-        let speeds = max_speeds(params);
-        let (o, b, a) = (self.override_fraction, self.dwell_before, self.dwell_after);
-        let trajectory = match self.experiment {
-            0 => Trajectory::new(self.start, self.stop, speeds, o, b, a),
-            no => Trajectory::experiment(no as usize, speeds, o, b, a),
-        }
-        .map_err(|e| e.to_string())?;
+        let trajectory = self.trajectory(plans)?;
         trajectory.check_limits(params).map_err(|e| e.to_string())?;
         check_bandwidth(self.bandwidth)?;
         let predictor = Predictor::new(params, DEFAULT_SOLVER_STEP).map_err(|e| e.to_string())?;
@@ -75,6 +75,24 @@ impl Settings {
         // Between communication points it predicts with the same model, integrated at the
         // robot's default solver step (unless told not to: the model is still checked).
         Ok(SampledController::new(Controller { trajectory, law }, self.prediction.then_some(predictor)))
+    }
+}
+
+impl Settings {
+    /// The program's plan between the dwells, or the point-to-point motion.
+    fn trajectory(&self, plans: &mut Plans) -> Result<Trajectory, String> {
+        let (o, b, a) = (self.override_fraction, self.dwell_before, self.dwell_after);
+        if program::is_given(&self.program) {
+            let planned = plans.plan(&self.program, &self.robot);
+            let plan = planned.plan.as_ref().map_err(Clone::clone)?;
+            return Trajectory::program(plan.clone(), b, a).map_err(|e| e.to_string());
+        }
+        let speeds = max_speeds(&self.robot);
+        match self.experiment {
+            0 => Trajectory::new(self.start, self.stop, speeds, o, b, a),
+            no => Trajectory::experiment(no as usize, speeds, o, b, a),
+        }
+        .map_err(|e| e.to_string())
     }
 }
 

@@ -9,6 +9,8 @@
 //! measurement, step: the law, the prediction one step ahead with its model, the law again)
 //! on experiment 1 and on the shipped weld program mid-seam, beside the robot's `rk4_step`;
 //! `program_sample` and `inverse_kinematics` are the program's share of it.
+//! `controller_fmu_round_*` are the same rounds through the controller FMU's C API (the
+//! FMI layer and the FMU's outputs on top).
 //!
 //! `fmi2_do_step_1ms` minus `rk4_step` is the fixed cost of a communication step: the FMI
 //! layer and whatever the model does besides integrating. Both start from the same state
@@ -113,7 +115,12 @@ fn instance_at(state: &State, inputs: &MotorInputs) -> (Fmu, fmi2FMUstate) {
 
 /// Time `iters` rounds of `round` (given the instance's time), restoring the start state
 /// every [`STEPS_PER_RESTORE`] rounds outside the timed part.
-fn timed_rounds(fmu: &Fmu, saved: fmi2FMUstate, iters: u64, mut round: impl FnMut(f64)) -> Duration {
+fn timed_rounds<M: fmi2_export::FmuModel>(
+    fmu: &fmi_host::Fmu<M>,
+    saved: fmi2FMUstate,
+    iters: u64,
+    mut round: impl FnMut(f64),
+) -> Duration {
     let mut total = Duration::ZERO;
     let mut left = iters;
     while left > 0 {
@@ -210,5 +217,47 @@ fn controller_rounds(c: &mut Criterion) {
     });
 }
 
-criterion_group!(benches, bench, controller_rounds);
+/// The controller FMU's side of a sequential master's 1 ms round through the generic C API
+/// (`api::*::<ControllerFmu>`, what its exported symbols forward to): the 12 measured inputs
+/// set, the 6 torques read, the step; what `controller_round_*` times plus the FMI layer and
+/// the FMU's outputs (`refresh_outputs`: the reference, its TCP, the program line). On
+/// experiment 1 at 0.85 s and on weld.ls mid-way along the first seam.
+fn controller_fmu_rounds(c: &mut Criterion) {
+    type C = fanuc_am100ib::controller_fmu::ControllerFmu;
+    let names =
+        |pattern: &str| (1..=6).map(|i| vr_of::<C>(&pattern.replace("{i}", &i.to_string()))).collect::<Vec<_>>();
+    let inputs: Vec<u32> = [names("joint[{i}].angle"), names("joint[{i}].speed")].concat();
+    let references: Vec<u32> = [names("reference[{i}].angle"), names("reference[{i}].speed")].concat();
+    let torques = names("drive[{i}].torque");
+    let weld = include_str!("../examples/programs/weld.ls");
+    // 0.1 s of dwell, then the J and the approach: the first seam runs from 2.86 s to 12.87 s.
+    for (name, program, at) in
+        [("controller_fmu_round_experiment_1", "", 0.85), ("controller_fmu_round_program", weld, 7.8)]
+    {
+        let fmu = fmi_host::Fmu::<C>::new("bench");
+        assert_eq!(fmu.set_string(&[vr_of::<C>("trajectory.program")], &[program]), fmi2OK, "{}", fmu.last());
+        fmu.init();
+        let h: f64 = 1e-3;
+        for _ in 0..(at / h).round() as usize {
+            assert_eq!(fmu.advance(h), fmi2OK);
+        }
+        // The measurement on the reference, as the closed loop nearly has it.
+        let (_, measured) = fmu.get_real(&references);
+        assert_eq!(fmu.set_real(&inputs, &measured), fmi2OK);
+        let mut saved = std::ptr::null_mut();
+        assert_eq!(fmu.get_state(&mut saved), fmi2OK);
+        let mut torque = vec![0.0; 6];
+        c.bench_function(name, |b| {
+            b.iter_custom(|iters| {
+                timed_rounds(&fmu, saved, iters, |t| {
+                    assert_eq!(fmu.set_real(&inputs, black_box(&measured)), fmi2OK);
+                    assert_eq!(fmu.get_real_into(&torques, &mut torque), fmi2OK);
+                    assert_eq!(fmu.step(t, h), fmi2OK);
+                })
+            })
+        });
+    }
+}
+
+criterion_group!(benches, bench, controller_rounds, controller_fmu_rounds);
 criterion_main!(benches);

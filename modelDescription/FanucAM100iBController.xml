@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="Fanuc AM100iB controller" guid="{178fa394-ccd8-9e52-eb40-0bd52ab0a225}" description="Controller of the Fanuc AM100iB: a synchronised point-to-point reference trajectory (quintic time scaling, all moving joints start and stop together, within the joint speed limits times the speed override, dwells before and after; one of the paper's 11 experiments or given start and stop angles) and computed-torque control (inverse dynamics of its robot model, the robot FMU's parameters declared here too, at the reference, through the gears and rotor inertias, friction feedforward, PD feedback critically damped at control.bandwidth; after each step on the state predicted one step ahead with the robot model, for Jacobi masters; within the drives' peak torques). Measured joint angles and speeds in, driving torque of each motor out. With reference.source = 1 it follows a reference streamed by the master instead (reference[i].external.angle/speed/acceleration: a jog or a pose stream)." version="0.1.0" license="MIT" generationTool="fanuc_am100ib 0.1.0 (Rust)" variableNamingConvention="structured" numberOfEventIndicators="0">
+<fmiModelDescription fmiVersion="2.0" modelName="Fanuc AM100iB controller" guid="{c988791b-abc8-6d10-c27a-ef5c26f63b78}" description="Controller of the Fanuc AM100iB: a synchronised point-to-point reference trajectory (quintic time scaling, all moving joints start and stop together, within the joint speed limits times the speed override, dwells before and after; one of the paper's 11 experiments or given start and stop angles) and computed-torque control (inverse dynamics of its robot model, the robot FMU's parameters declared here too, at the reference, through the gears and rotor inertias, friction feedforward, PD feedback critically damped at control.bandwidth; after each step on the state predicted one step ahead with the robot model, for Jacobi masters; within the drives' peak torques). Measured joint angles and speeds in, driving torque of each motor out. With reference.source = 1 it follows a reference streamed by the master instead (reference[i].external.angle/speed/acceleration: a jog or a pose stream)." version="0.1.0" license="MIT" generationTool="fanuc_am100ib 0.1.0 (Rust)" variableNamingConvention="structured" numberOfEventIndicators="0">
   <ModelExchange modelIdentifier="FanucAM100iBController" needsExecutionTool="false" completedIntegratorStepNotNeeded="true" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
   <CoSimulation modelIdentifier="FanucAM100iBController" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="false" maxOutputDerivativeOrder="0" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
   <UnitDefinitions>
@@ -30,6 +30,10 @@
     <Unit name="m">
       <BaseUnit m="1"/>
       <DisplayUnit name="mm" factor="1000"/>
+    </Unit>
+    <Unit name="m/s">
+      <BaseUnit m="1" s="-1"/>
+      <DisplayUnit name="mm/s" factor="1000"/>
     </Unit>
     <Unit name="m/s2">
       <BaseUnit m="1" s="-2"/>
@@ -837,6 +841,30 @@
     <ScalarVariable name="trajectory.program" valueReference="5000" description="a Fanuc TP program to play, its text (the .LS file's content: a String every master and an SSP's .ssv can set, kept in the FMU state; a path would depend on the master's working directory): its moves between trajectory.dwellBefore and trajectory.dwellAfter (trajectory.duration their sum with the program's), trajectory.experiment/start/stop/override then unused; refused at the set with the line and the reason when it cannot be read, at the end of initialization when it cannot be planned for the robot's parameters (a position out of reach, a joint limit, a singularity); &quot;&quot; (the default): no program" causality="parameter" variability="fixed">
       <String start=""/>
     </ScalarVariable>
+    <ScalarVariable name="reference.tcp.x" valueReference="5011" description="reference: x of the TCP in WORLD, of the reference angles with the tool frame tool.* (the robot's tcp.x)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m" displayUnit="mm"/>
+    </ScalarVariable>
+    <ScalarVariable name="reference.tcp.y" valueReference="5012" description="reference: y of the TCP in WORLD, of the reference angles with the tool frame tool.* (the robot's tcp.y)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m" displayUnit="mm"/>
+    </ScalarVariable>
+    <ScalarVariable name="reference.tcp.z" valueReference="5013" description="reference: z of the TCP in WORLD (0 at the J2 axis height), of the reference angles with the tool frame tool.* (the robot's tcp.z)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m" displayUnit="mm"/>
+    </ScalarVariable>
+    <ScalarVariable name="reference.tcp.w" valueReference="5014" description="reference: Fanuc W of the tool frame in WORLD (rotation about x; R = Rz(r) Ry(p) Rx(w)), of the reference angles with the tool frame tool.* (the robot's tcp.w)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="rad" displayUnit="deg"/>
+    </ScalarVariable>
+    <ScalarVariable name="reference.tcp.p" valueReference="5015" description="reference: Fanuc P of the tool frame in WORLD (rotation about y), in [-90, 90] deg, of the reference angles with the tool frame tool.* (the robot's tcp.p)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="rad" displayUnit="deg"/>
+    </ScalarVariable>
+    <ScalarVariable name="reference.tcp.r" valueReference="5016" description="reference: Fanuc R of the tool frame in WORLD (rotation about z); 0 at P = +-90 deg (gimbal lock), of the reference angles with the tool frame tool.* (the robot's tcp.r)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="rad" displayUnit="deg"/>
+    </ScalarVariable>
+    <ScalarVariable name="reference.tcp.speed" valueReference="5017" description="reference: |linear velocity of the TCP| in WORLD, from the Jacobian and the reference speeds, of the reference angles with the tool frame tool.* (the robot's tcp.speed)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m/s" displayUnit="mm/s"/>
+    </ScalarVariable>
+    <ScalarVariable name="program.line" valueReference="5020" description="the program line of the move (or WAIT) running at this time, the later one where a CNT blends two; 0 when no program runs, in the dwells and with reference.source = 1" causality="output" variability="discrete" initial="calculated">
+      <Integer/>
+    </ScalarVariable>
   </ModelVariables>
   <ModelStructure>
     <Outputs>
@@ -864,6 +892,14 @@
       <Unknown index="35" dependencies="11 243 249 255" dependenciesKind="dependent dependent dependent dependent"/>
       <Unknown index="36" dependencies="12 244 250 256" dependenciesKind="dependent dependent dependent dependent"/>
       <Unknown index="37" dependencies="13 245 251 257" dependenciesKind="dependent dependent dependent dependent"/>
+      <Unknown index="259" dependencies="240 241 242 243 244 245 246 247 248 249 250 251 252 253 254 255 256 257" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="260" dependencies="240 241 242 243 244 245 246 247 248 249 250 251 252 253 254 255 256 257" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="261" dependencies="240 241 242 243 244 245 246 247 248 249 250 251 252 253 254 255 256 257" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="262" dependencies="240 241 242 243 244 245 246 247 248 249 250 251 252 253 254 255 256 257" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="263" dependencies="240 241 242 243 244 245 246 247 248 249 250 251 252 253 254 255 256 257" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="264" dependencies="240 241 242 243 244 245 246 247 248 249 250 251 252 253 254 255 256 257" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="265" dependencies="240 241 242 243 244 245 246 247 248 249 250 251 252 253 254 255 256 257" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="266" dependencies="" dependenciesKind=""/>
     </Outputs>
     <InitialUnknowns>
       <Unknown index="2"/>
@@ -891,6 +927,14 @@
       <Unknown index="36"/>
       <Unknown index="37"/>
       <Unknown index="238"/>
+      <Unknown index="259"/>
+      <Unknown index="260"/>
+      <Unknown index="261"/>
+      <Unknown index="262"/>
+      <Unknown index="263"/>
+      <Unknown index="264"/>
+      <Unknown index="265"/>
+      <Unknown index="266"/>
     </InitialUnknowns>
   </ModelStructure>
 </fmiModelDescription>

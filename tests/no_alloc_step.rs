@@ -224,3 +224,44 @@ fn evaluating_a_planned_program_allocates_nothing() {
     assert!(sum.is_finite());
     assert_eq!(n, 0, "{n} heap allocations in 500 samples of a planned program");
 }
+
+/// The controller FMU playing weld.ls in a sequential master's rounds (the 12 measured
+/// inputs set, every Real and `program.line` read, a 1 ms step), from the approach through
+/// the first seam's start: the reference, its TCP and the program line cost no allocation.
+#[test]
+fn the_controller_fmu_playing_a_program_allocates_nothing() {
+    type C = fanuc_am100ib::controller_fmu::ControllerFmu;
+    let fmu = fmi_host::Fmu::<C>::new("no-alloc controller");
+    let program = include_str!("../examples/programs/weld.ls");
+    assert_eq!(fmu.set_string(&[vr_of::<C>("trajectory.program")], &[program]), fmi2OK, "{}", fmu.last());
+    fmu.init();
+    let names = |patterns: [&str; 2]| -> Vec<u32> {
+        patterns.iter().flat_map(|p| (1..=6).map(move |i| vr_of::<C>(&p.replace("{i}", &i.to_string())))).collect()
+    };
+    let inputs = names(["joint[{i}].angle", "joint[{i}].speed"]);
+    let references = names(["reference[{i}].angle", "reference[{i}].speed"]);
+    let outputs = real_vrs::<C>();
+    let line = [vr_of::<C>("program.line")];
+    let (mut values, mut out, mut lines) = (vec![0.0; inputs.len()], vec![0.0; outputs.len()], vec![0]);
+    let mut status = Vec::with_capacity(5000);
+    let mut seen = Vec::with_capacity(1000);
+    // From 2.0 s (the J move of line 5, to 2.26 s) to 3.0 s (the L moves of lines 6 and 9).
+    for _ in 0..2000 {
+        assert_eq!(fmu.advance(1e-3), fmi2OK);
+    }
+    let n = allocations_in(|| {
+        for _ in 0..1000 {
+            status.push(fmu.get_real_into(&references, &mut values));
+            status.push(fmu.set_real(&inputs, &values));
+            status.push(fmu.get_real_into(&outputs, &mut out));
+            status.push(unsafe { fmi2_export::api::get_integer::<C>(fmu.c, line.as_ptr(), 1, lines.as_mut_ptr()) });
+            seen.push(lines[0]);
+            status.push(fmu.step(fmu.time(), 1e-3));
+        }
+    });
+    assert!(status.iter().all(|s| *s == fmi2OK), "{}", fmu.last());
+    assert!(out.iter().all(|x| x.is_finite()));
+    seen.dedup();
+    assert_eq!(seen, [5, 6, 9], "the lines run");
+    assert_eq!(n, 0, "{n} heap allocations in 1000 rounds of the controller playing weld.ls");
+}

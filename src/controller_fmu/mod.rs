@@ -44,10 +44,13 @@
 //! | 3100 | calculated parameter `trajectory.duration` |
 //! | 4000.. | `reference.source` and the external reference inputs (`external`) |
 //! | 5000 | `trajectory.program` (String): a TP program's text (`program`) |
+//! | 5011..5017 | outputs `reference.tcp.x/y/z/w/p/r/speed`: the reference's tool pose and speed (`reference_tcp`) |
+//! | 5020 | output `program.line` (Integer): the program line running (`program`) |
 
 pub mod external;
 mod model_exchange;
 pub mod program;
+mod reference_tcp;
 mod settings;
 
 use crate::parameters;
@@ -60,6 +63,7 @@ use fmi2_export::table::Table;
 use fmi2_export::{element_place, place};
 use fmi2_export::{FmuModel, ModelError, ModelExchangeInfo, StepOutcome};
 use program::Plans;
+use reference_tcp::ReferenceTcp;
 use settings::Settings;
 pub use settings::{DEFAULT_DWELL_AFTER, DEFAULT_DWELL_BEFORE, DEFAULT_EXPERIMENT};
 
@@ -93,12 +97,21 @@ struct Outputs {
     reference_angle: Vec6,
     reference_speed: Vec6,
     tracking_error: Vec6,
+    reference_tcp: ReferenceTcp,
+    program_line: i32,
 }
 
 impl Outputs {
     const NAN: Outputs = {
         let n = Vec6::new(f64::NAN, f64::NAN, f64::NAN, f64::NAN, f64::NAN, f64::NAN);
-        Outputs { drive_torque: n, reference_angle: n, reference_speed: n, tracking_error: n }
+        Outputs {
+            drive_torque: n,
+            reference_angle: n,
+            reference_speed: n,
+            tracking_error: n,
+            reference_tcp: ReferenceTcp::NAN,
+            program_line: 0,
+        }
     };
 }
 
@@ -151,18 +164,37 @@ impl ControllerFmu {
     }
 
     fn refresh_outputs(&mut self) {
-        self.outputs = match &self.controller {
-            None => Outputs::NAN,
-            Some(c) => {
-                let reference = self.reference(c, self.time);
-                Outputs {
-                    drive_torque: self.loop_state.torque,
-                    reference_angle: reference.0,
-                    reference_speed: reference.1,
-                    tracking_error: reference.0 - self.joint_angle,
-                }
-            }
+        let reference = self.controller.as_ref().map(|c| self.reference(c, self.time));
+        self.refresh_outputs_with(reference);
+    }
+
+    /// The outputs at the model's time from `reference`, the reference at that time (what
+    /// the law used: a program's reference costs three inverse kinematics, so it is
+    /// computed once per change); `None` without a controller.
+    fn refresh_outputs_with(&mut self, reference: Option<Reference>) {
+        self.outputs = match (&self.controller, reference) {
+            (Some(c), Some(reference)) => Outputs {
+                drive_torque: self.loop_state.torque,
+                reference_angle: reference.0,
+                reference_speed: reference.1,
+                tracking_error: reference.0 - self.joint_angle,
+                reference_tcp: ReferenceTcp::of(&self.settings.robot, &reference),
+                program_line: self.program_line(c, self.time),
+            },
+            _ => Outputs::NAN,
         };
+    }
+
+    /// The program line running at `t` (0 without a program, in the dwells, and when the
+    /// reference is the external one).
+    fn program_line(&self, c: &SampledController, t: f64) -> i32 {
+        let trajectory = &c.controller().trajectory;
+        match trajectory.plan() {
+            Some(plan) if self.settings.reference_source != SOURCE_EXTERNAL => {
+                program::line_at(plan, t - self.start_time - trajectory.motion_start())
+            }
+            _ => 0,
+        }
     }
 
     fn duration(&self) -> f64 {
@@ -336,6 +368,9 @@ outputs at the step's end)")
         // Declared after the others so that the existing variables keep their places in the
         // modelDescription (ModelStructure indices) and the FMU state.
         program::declare(&mut t, place!(|m: Self| m.settings.program));
+        // What the reference asks for in Cartesian terms, and the program's line.
+        reference_tcp::declare(&mut t, |m: &Self| &m.outputs.reference_tcp);
+        program::declare_line(&mut t, |m: &Self| m.outputs.program_line);
 
         t.internal("startTime", place!(|m: Self| m.start_time));
         t.internal("time", place!(|m: Self| m.time));
@@ -382,11 +417,12 @@ outputs at the step's end)")
         // After initialization only inputs can be set; before, every value counts.
         self.external_time = self.time;
         if self.initialized {
+            let mut reference = None;
             if let Some(c) = &self.controller {
-                let reference = self.reference(c, self.time);
-                c.measure_against(&mut self.loop_state, &self.joint_angle, &self.joint_speed, &reference);
+                let r = reference.insert(self.reference(c, self.time));
+                c.measure_against(&mut self.loop_state, &self.joint_angle, &self.joint_speed, r);
             }
-            self.refresh_outputs();
+            self.refresh_outputs_with(reference);
         } else {
             self.rebuild();
         }
@@ -414,12 +450,13 @@ outputs at the step's end)")
     }
 
     fn do_step(&mut self, time: f64, step: f64) -> StepOutcome {
+        let mut reference = None;
         if let Some(c) = &self.controller {
-            let reference = self.reference(c, time + step);
-            c.step_against(&mut self.loop_state, time, step, &reference);
+            let r = reference.insert(self.reference(c, time + step));
+            c.step_against(&mut self.loop_state, time, step, r);
         }
         self.time = time + step;
-        self.refresh_outputs();
+        self.refresh_outputs_with(reference);
         StepOutcome::Completed
     }
 

@@ -25,9 +25,12 @@
 use am100ib::control::{parse_tp, MotionPlan, PlanLimits, TpError};
 use am100ib::robot::RobotParams;
 use fmi2_export::table::{Place, Table};
+use fmi2_export::variables::Variability;
 use std::sync::Arc;
 
 pub const VR_PROGRAM: u32 = 5000;
+/// Integer output `program.line`.
+pub const VR_LINE: u32 = 5020;
 
 /// The program `text` is given (not empty or white space): the trajectory is its plan.
 pub fn is_given(text: &str) -> bool {
@@ -58,6 +61,28 @@ cannot be planned for the robot's parameters (a position out of reach, a joint l
         .start(String::new())
         .rule(|text: String| check(&text).map_err(|e| e.to_string()))
         .stored(program);
+}
+
+/// Declares `program.line`, read by `line` from the model data `D`.
+pub fn declare_line<D: 'static>(t: &mut Table<D>, line: fn(&D) -> i32) {
+    t.output("program.line", VR_LINE)
+        .variability(Variability::Discrete)
+        .description(
+            "the program line of the move (or WAIT) running at this time, the later one where a CNT blends two; \
+0 when no program runs, in the dwells and with reference.source = 1",
+        )
+        .depends_on(vec![])
+        .computed(move |m: &D| line(m));
+}
+
+/// The program line of the move running at `t` (s from the plan's start): the later of two
+/// blended by a CNT (the one the overlap leads into, as [`MotionPlan::sample`] finds it), a
+/// WAIT's line while it waits, 0 before and after the plan. Without allocating.
+pub fn line_at(plan: &MotionPlan, t: f64) -> i32 {
+    if !(0.0..=plan.duration()).contains(&t) {
+        return 0;
+    }
+    plan.moves().take_while(|m| m.start_time <= t).last().map_or(0, |m| m.line as i32)
 }
 
 /// The last plan made, with what it was made of; derived from the parameters, so neither in
@@ -159,6 +184,28 @@ mod tests {
         let other = WELD.replace("10mm/sec", "20mm/sec");
         let faster = plans.plan(&other, &heavier);
         assert!(faster.plan.as_ref().unwrap().duration() < first.plan.as_ref().unwrap().duration());
+    }
+
+    #[test]
+    fn the_line_is_that_of_the_move_running_and_0_outside_the_plan() {
+        let planned = Plans::default().plan(WELD, &RobotParams::default());
+        let plan = planned.plan.as_ref().unwrap();
+        assert_eq!((line_at(plan, -1e-9), line_at(plan, plan.duration() + 1e-9)), (0, 0));
+        for m in plan.moves() {
+            let mid = 0.5 * (m.start_time + m.end_time);
+            assert_eq!(line_at(plan, mid), m.line as i32, "{m:?}");
+        }
+        // Every move of weld.ls, in order (the first line, J P[1], places the robot).
+        let lines: Vec<i32> = plan.moves().map(|m| m.line as i32).collect();
+        assert_eq!(lines, [5, 6, 9, 10, 11, 14, 15, 16]);
+        // Blended by a CNT: the overlap reports the move it leads into.
+        let blended = WELD.replace("L P[4] 10mm/sec FINE", "L P[4] 10mm/sec CNT100");
+        let planned = Plans::default().plan(&blended, &RobotParams::default());
+        let plan = planned.plan.as_ref().unwrap();
+        let (a, b) = (plan.moves().find(|m| m.line == 9).unwrap(), plan.moves().find(|m| m.line == 10).unwrap());
+        assert!(b.start_time < a.end_time, "no overlap: {a:?} {b:?}");
+        assert_eq!(line_at(plan, 0.5 * (b.start_time + a.end_time)), 10);
+        assert_eq!(line_at(plan, b.start_time - 1e-6), 9);
     }
 
     #[test]

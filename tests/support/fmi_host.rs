@@ -291,6 +291,19 @@ impl<M: FmuModel> Fmu<M> {
         let s = self.get_real_into(vr, &mut v);
         (s, v)
     }
+    /// `fmi2SetString` of `texts` (each passed as a NUL-terminated copy).
+    pub fn set_string(&self, vr: &[u32], texts: &[&str]) -> fmi2Status {
+        assert_eq!(vr.len(), texts.len());
+        let owned: Vec<CString> = texts.iter().map(|t| CString::new(*t).expect("no NUL")).collect();
+        let pointers: Vec<fmi2String> = owned.iter().map(|t| t.as_ptr()).collect();
+        unsafe { api::set_string::<M>(self.c, vr.as_ptr(), vr.len(), pointers.as_ptr()) }
+    }
+    /// The value of one String variable, which must be readable.
+    pub fn string(&self, vr: u32) -> String {
+        let mut value: fmi2String = std::ptr::null();
+        assert_eq!(unsafe { api::get_string::<M>(self.c, &vr, 1, &mut value) }, fmi2Status::fmi2OK, "{}", self.last());
+        unsafe { CStr::from_ptr(value) }.to_str().expect("UTF-8").to_owned()
+    }
     /// The value of one Real variable, which must be readable.
     pub fn real(&self, vr: u32) -> f64 {
         let (s, v) = self.get_real(&[vr]);

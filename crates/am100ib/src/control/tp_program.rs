@@ -35,7 +35,9 @@
 
 use super::program::{Motion, ProgramStep, Speed, Target, Termination};
 use crate::robot::{rotation_from_wpr, Configuration, Pose, Vec3, Vec6, N_JOINTS};
-use std::collections::HashMap;
+// BTreeMap, not HashMap: a HashMap seeds its hasher from the OS (on Windows `ProcessPrng` in
+// bcryptprimitives.dll, which Wine 8 does not have), and the controller DLL links this reader.
+use std::collections::BTreeMap;
 
 /// Why a program was refused: the file line and the reason (the reason names the program
 /// line where there is one).
@@ -98,7 +100,7 @@ pub fn parse_tp(text: &str) -> Result<TpProgram, TpError> {
     let mut waits: Vec<(usize, usize, f64)> = Vec::new(); // (file line, program line, s), kept in order below
     let mut order: Vec<(bool, usize)> = Vec::new(); // (is a wait, index)
     let mut warnings = Vec::new();
-    let mut positions: HashMap<usize, (usize, Target)> = HashMap::new();
+    let mut positions: BTreeMap<usize, (usize, Target)> = BTreeMap::new();
     let mut pending_c: Option<Written> = None;
     let mut k = 0;
     let mut ended = false;
@@ -388,7 +390,7 @@ fn position(block: &str, file_line: usize, number: usize, warnings: &mut Vec<Str
         warnings.push(format!("P[{number}]: group GP{id} skipped (one motion group: the robot)"));
     }
     // Key/value pairs; CONFIG's value is quoted and has commas.
-    let mut values: HashMap<String, String> = HashMap::new();
+    let mut values: BTreeMap<String, String> = BTreeMap::new();
     let mut rest = gp1.1.as_str();
     while !rest.trim().is_empty() {
         let (key, after) = match rest.split_once([':', '=']) {

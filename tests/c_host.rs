@@ -366,9 +366,11 @@ fn closed_loop(platform: Platform, robot: &Path, controller: &Path, name: &str) 
 /// The outputs computed through the C runtime's `sin`, `cos` and `atan2` (the link poses of
 /// `robot::kinematics::link_poses` and the W, P, R of `wpr_from_rotation`): glibc's on linux64,
 /// `msvcrt.dll`'s on win64 (under Wine, Wine's; on Windows, Microsoft's), which are different
-/// implementations, each within an ulp or so. Everything else (the integration, all joint,
-/// motor, energy and controller outputs) uses none of them and must give the same bits.
-const THROUGH_THE_C_RUNTIME_TRIG: [&str; 10] = [
+/// implementations, each within an ulp or so: the robot's TCP and potential energy, and the
+/// controller's `reference.tcp.*` (the kinematics of its reference). Everything else (the
+/// integration, all joint, motor and energy outputs, the controller's torques, references and
+/// errors) uses none of them and must give the same bits.
+const THROUGH_THE_C_RUNTIME_TRIG: [&str; 17] = [
     "robot tcp.x",
     "robot tcp.y",
     "robot tcp.z",
@@ -379,6 +381,13 @@ const THROUGH_THE_C_RUNTIME_TRIG: [&str; 10] = [
     "robot tcp.vy",
     "robot tcp.vz",
     "robot robot.potentialEnergy",
+    "controller reference.tcp.x",
+    "controller reference.tcp.y",
+    "controller reference.tcp.z",
+    "controller reference.tcp.w",
+    "controller reference.tcp.p",
+    "controller reference.tcp.r",
+    "controller reference.tcp.speed",
 ];
 
 /// [`closed_loop`] of the shipped libraries of `platform`.
@@ -452,6 +461,32 @@ fn compare_named_bits(
         eprintln!("  {line}");
     }
     allowed
+}
+
+/// The DLLs a shipped win64 library may import (docs/building.md, "Platforms"): what
+/// Windows 10 and Wine 8 both have. A new one (e.g. `bcryptprimitives.dll`, which a
+/// `HashMap`'s random seed pulls in) makes Wine refuse the DLL with "error 126".
+const WIN64_IMPORTS: [&str; 4] = ["KERNEL32.dll", "msvcrt.dll", "ntdll.dll", "api-ms-win-core-synch-l1-2-0.dll"];
+
+#[test]
+#[ignore = "needs build/fmu, the faulty libraries and Wine: run by build/test"]
+fn the_win64_dlls_import_only_what_windows_and_wine_both_have() {
+    for lib in [
+        shipped::<RobotFmu>("FANUC_FMU", Platform::Win64),
+        shipped::<ControllerFmu>("FANUC_CONTROLLER_FMU", Platform::Win64),
+    ] {
+        let out = Command::new("x86_64-w64-mingw32-objdump")
+            .arg("-p")
+            .arg(&lib)
+            .output()
+            .unwrap_or_else(|e| panic!("x86_64-w64-mingw32-objdump: {e} (build/win64 installs MinGW)"));
+        assert!(out.status.success(), "objdump -p {} failed", lib.display());
+        let text = String::from_utf8_lossy(&out.stdout);
+        let imports: Vec<&str> = text.lines().filter_map(|l| l.trim().strip_prefix("DLL Name: ")).collect();
+        let extra: Vec<&&str> = imports.iter().filter(|d| !WIN64_IMPORTS.contains(d)).collect();
+        assert!(extra.is_empty(), "{} imports {extra:?} beyond {WIN64_IMPORTS:?}", lib.display());
+        assert!(imports.contains(&"KERNEL32.dll"), "{}: no imports read from objdump:\n{text}", lib.display());
+    }
 }
 
 #[test]

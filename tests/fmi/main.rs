@@ -21,6 +21,7 @@ mod fuzz_harness;
 
 mod c_api;
 mod controller_fmu;
+mod controller_program;
 mod controller_reliability;
 mod fuzz_api;
 mod model_description;

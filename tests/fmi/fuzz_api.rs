@@ -73,6 +73,9 @@ fn short_run_with<M: Fuzzed>(run: fn(&[u8]) -> Stats, discards: bool) {
     // The run reached every kind of outcome.
     assert!(stats.ok > 0 && stats.error > 0 && (stats.discard > 0 || !discards), "{stats:?}");
     assert!(stats.instantiated > 0 && stats.instantiate_refused > 0 && stats.resets_checked > 0, "{stats:?}");
+    // A model with String variables (the controller's trajectory.program) had them set.
+    let has_strings = M::variables().iter().any(|v| v.var_type == fmi2_export::variables::VarType::String);
+    assert!(stats.strings_set > 0 || !has_strings, "{stats:?}");
 }
 
 #[test]

@@ -41,6 +41,7 @@ use fmi2_export::api;
 use fmi2_export::model_exchange as me;
 use fmi2_export::state_machine::State;
 use fmi2_export::types::*;
+use fmi2_export::variables::VarType;
 use fmi2_export::{guid, FmuModel, ModelExchange};
 
 use crate::fmi_host::{callbacks, vr_of, Fmu, Instantiate, Log};
@@ -201,6 +202,25 @@ fn c_string(b: &mut Bytes, menu: &[&[u8]]) -> Option<CString> {
 }
 
 const NAMES: &[&[u8]] = &[b"fuzz", b"", b"\xff\xfe robot \xc3", b"with space %s %n %d", b"r\xe4\xf6"];
+/// Texts for String sets: the names, and Fanuc TP programs for the controller's
+/// `trajectory.program`: one that plans (two J moves), one its reader refuses (a register,
+/// program line 2), one it reads but cannot plan (P[2] 3 m out, refused when initialization
+/// ends).
+const TEXTS: &[&[u8]] = &[
+    b"fuzz",
+    b"",
+    b"\xff\xfe robot \xc3",
+    b"with space %s %n %d",
+    b"r\xe4\xf6",
+    b"/PROG F\n/MN\n 1:J P[1] 100% FINE ;\n 2:J P[2] 50% CNT50 ;\n 3:J P[1] 10% FINE ;\n/POS\n\
+P[1]{ GP1: UF : 0, UT : 1, J1= 0 deg, J2= 0 deg, J3= 0 deg, J4= 0 deg, J5= -60 deg, J6= 0 deg };\n\
+P[2]{ GP1: UF : 0, UT : 1, J1= 10 deg, J2= 5 deg, J3= 0 deg, J4= 0 deg, J5= -50 deg, J6= 20 deg };\n/END\n",
+    b"/PROG F\n/MN\n 1:J P[1] 100% FINE ;\n 2:R[1]=1 ;\n/POS\n\
+P[1]{ GP1: UF : 0, UT : 1, J1= 0 deg, J2= 0 deg, J3= 0 deg, J4= 0 deg, J5= -60 deg, J6= 0 deg };\n/END\n",
+    b"/PROG F\n/MN\n 1:J P[1] 100% FINE ;\n 2:J P[2] 100% FINE ;\n/POS\n\
+P[1]{ GP1: UF : 0, UT : 1, J1= 0 deg, J2= 0 deg, J3= 0 deg, J4= 0 deg, J5= -60 deg, J6= 0 deg };\n\
+P[2]{ GP1: UF : 0, UT : 1, CONFIG : 'N U T, 0, 0, 0', X = 3700 mm, Y = 0 mm, Z = 0 mm, W = 180 deg, P = -45 deg, R = 0 deg };\n/END\n",
+];
 const URIS: &[&[u8]] = &[
     b"file:///tmp/fuzz/resources",
     b"file:///tmp/with space/resources",
@@ -226,8 +246,18 @@ fn known_vrs<M: Fuzzed>() -> &'static [u32] {
     &per_model::<M, Known>(|| Known(M::variables().iter().map(|v| v.value_reference).collect())).0
 }
 
+/// The model's String variables (the controller's `trajectory.program`), which String
+/// calls pick half of the time: among all value references they would seldom be hit.
+fn string_vrs<M: Fuzzed>() -> &'static [u32] {
+    &per_model::<M, Strings>(|| {
+        Strings(M::variables().iter().filter(|v| v.var_type == VarType::String).map(|v| v.value_reference).collect())
+    })
+    .0
+}
+
 /// The cached per-model values, each its own type (the key of [`per_model`]).
 struct Known(Vec<u32>);
+struct Strings(Vec<u32>);
 struct Reals(Vec<u32>);
 struct Reference(Vec<u64>);
 struct RunInputs(Vec<u32>, Vec<f64>);
@@ -277,6 +307,8 @@ pub struct Stats {
     pub instantiated: u64,
     pub instantiate_refused: u64,
     pub resets_checked: u64,
+    /// `fmi2SetString` calls that set a value (fmi2OK, nvr > 0): the controller's program.
+    pub strings_set: u64,
 }
 
 impl Stats {
@@ -290,6 +322,7 @@ impl Stats {
         self.instantiated += o.instantiated;
         self.instantiate_refused += o.instantiate_refused;
         self.resets_checked += o.resets_checked;
+        self.strings_set += o.strings_set;
     }
 }
 
@@ -560,6 +593,11 @@ impl<M: Fuzzed> Run<M> {
         let null_value = b.one_in(10);
         let set = b.u8().is_multiple_of(2);
         let kind = b.u8() % 4;
+        let mut vr = vr;
+        if kind == 3 && !string_vrs::<M>().is_empty() && b.one_in(2) {
+            vr.iter_mut().for_each(|v| *v = b.pick(string_vrs::<M>()));
+        }
+        let vp = if vp.is_null() { null() } else { vr.as_ptr() };
         let name = format!(
             "fmi2{}{}(vr={:?}, nvr={nvr}, vr NULL={}, value NULL={null_value})",
             if set { "Set" } else { "Get" },
@@ -595,9 +633,11 @@ impl<M: Fuzzed> Run<M> {
                 }
             }
             (true, _) => {
-                let owned: Vec<Option<CString>> = (0..len).map(|_| c_string(b, NAMES)).collect();
+                let owned: Vec<Option<CString>> = (0..len).map(|_| c_string(b, TEXTS)).collect();
                 let v: Vec<fmi2String> = owned.iter().map(|s| s.as_ref().map_or(null(), |s| s.as_ptr())).collect();
-                api::set_string::<M>(c, vp, nvr, if null_value { null() } else { v.as_ptr() })
+                let status = api::set_string::<M>(c, vp, nvr, if null_value { null() } else { v.as_ptr() });
+                self.stats.strings_set += (status == fmi2OK && nvr > 0) as u64;
+                status
             }
             (false, _) => {
                 let mut v: Vec<fmi2String> = vec![null(); len];

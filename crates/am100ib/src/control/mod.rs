@@ -19,6 +19,7 @@ pub(crate) mod reference;
 pub(crate) mod sampled;
 pub(crate) mod speed_profile;
 pub(crate) mod tp_program;
+pub(crate) mod tp_writer;
 pub(crate) mod trajectory;
 
 pub use cartesian_path::{CartesianPath, CollinearPoints};
@@ -31,6 +32,7 @@ pub use reference::Reference;
 pub use sampled::{max_stable_step, LoopState, SampledController};
 pub use speed_profile::{SpeedProfile, RAMP_PEAK_ACCELERATION};
 pub use tp_program::{parse_config, parse_tp, TpError, TpProgram, SUPPORTED};
+pub use tp_writer::{check_name, joint_degrees, write_tp, WrittenMove, MAX_NAME, ULP_SEARCH};
 pub use trajectory::{experiment, max_speeds, Trajectory, EXPERIMENT_COUNT};
 
 use crate::robot::Vec6;

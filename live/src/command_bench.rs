@@ -110,7 +110,8 @@ pub fn run(runner: Runner, presses: usize, fifo: bool) -> Result<Value, String> 
     let (tx, rx) = sync_channel::<Queued>(64);
     let looping = spawn_loop(runner, rx, shared.clone(), fifo)?;
     let server_shared = shared.clone();
-    let site = Site { assets: std::path::PathBuf::new(), urdf: String::new() };
+    // The bench's client saves no program: no folder.
+    let site = Site { assets: std::path::PathBuf::new(), urdf: String::new(), programs: std::path::PathBuf::new() };
     let serving = std::thread::spawn(move || serve(listener, server_shared, tx, site));
     let mut round_trips = Vec::with_capacity(2 * presses);
     let client = (|| {

@@ -18,7 +18,9 @@
 //!   library's synchronised point-to-point trajectory (quintic, every axis within the override
 //!   of its maximum speed) from the reference at rest; an experiment is the move to its start
 //!   pose, then its own trajectory (100 % override of the experiment's definition scaled by the
-//!   override) with the paper runs' dwells.
+//!   override) with the paper runs' dwells; a program (program.rs) is the move to its start
+//!   pose, then the program's own trajectory at its own speeds (the override is not applied:
+//!   it plays as the controller FMU plays it).
 //!
 //! Everything here is plain data (no allocation per step): the loop calls [`Jog::step`] every
 //! communication step.
@@ -86,16 +88,27 @@ pub enum Activity {
         dir: f64,
         releasing: bool,
     },
-    /// Following the pendant's segments `..count` from `next`: segment `next` started at `t0`;
-    /// `experiment` 0 for a move to a position.
+    /// Following the pendant's segments `..count` from `next`: segment `next` started at `t0`
+    /// (the simulation time, s).
     Moving {
         count: usize,
         next: usize,
         t0: f64,
-        experiment: usize,
+        what: Move,
     },
     /// Ramping every axis to rest.
     Stopping,
+}
+
+/// What a move is.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub enum Move {
+    /// To a recorded position.
+    Position,
+    /// The paper's experiment `n`: to its start pose, then the experiment.
+    Experiment(usize),
+    /// To a program's start, then the program.
+    Program,
 }
 
 /// The pendant's state: the reference, the activity, the last stop and the heartbeat.
@@ -261,7 +274,7 @@ impl Jog {
         }
         self.check_reachable(&target)?;
         self.segments[0] = Some(self.trajectory(self.q, target, 0.0, 0.0));
-        self.activity = Activity::Moving { count: 1, next: 0, t0: now, experiment: 0 };
+        self.activity = Activity::Moving { count: 1, next: 0, t0: now, what: Move::Position };
         self.stopped = None;
         Ok(())
     }
@@ -275,7 +288,22 @@ impl Jog {
         let (before, after) = EXPERIMENT_DWELLS;
         self.segments =
             [Some(self.trajectory(self.q, start, 0.0, 0.0)), Some(self.trajectory(start, stop, before, after))];
-        self.activity = Activity::Moving { count: 2, next: 0, t0: now, experiment: no };
+        self.activity = Activity::Moving { count: 2, next: 0, t0: now, what: Move::Experiment(no) };
+        self.stopped = None;
+        Ok(())
+    }
+
+    /// A program (its trajectory from its start, [`crate::program::Loaded`]) live: the move to
+    /// its start pose at the override, then the program at its own speeds (refused, with the
+    /// joint, when the start is outside the limits; ignored while moving). Playing it again
+    /// starts it over: the move to its start, then its first line.
+    pub fn play_program(&mut self, now: f64, program: &Trajectory) -> Result<(), Stop> {
+        if self.activity != Activity::Idle {
+            return Ok(());
+        }
+        self.check_reachable(program.start())?;
+        self.segments = [Some(self.trajectory(self.q, *program.start(), 0.0, 0.0)), Some(program.clone())];
+        self.activity = Activity::Moving { count: 2, next: 0, t0: now, what: Move::Program };
         self.stopped = None;
         Ok(())
     }
@@ -317,13 +345,13 @@ impl Jog {
                 self.ramp_to(&target, h);
             }
             Activity::CartesianJog { tool, axis, dir, releasing } => self.cartesian_step(tool, axis, dir, releasing, h),
-            Activity::Moving { count, next, t0, experiment } => {
+            Activity::Moving { count, next, t0, what } => {
                 let s = self.segments[next].as_ref().expect("a move has its segments");
                 let end = now + h;
                 (self.q, self.v, self.a) = s.sample(end - t0);
                 if end - t0 >= s.duration() {
                     self.activity = if next + 1 < count {
-                        Activity::Moving { count, next: next + 1, t0: end, experiment }
+                        Activity::Moving { count, next: next + 1, t0: end, what }
                     } else {
                         self.stopped = Some(Stop::Done);
                         self.v = Vec6::zeros();

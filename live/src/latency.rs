@@ -20,7 +20,7 @@ use crate::pacing::Histogram;
 use crate::protocol::Command;
 
 /// A command and when the server read it (the moment the runner received it).
-#[derive(Debug, Clone, Copy, PartialEq)]
+#[derive(Debug, Clone, PartialEq)]
 pub struct Queued {
     pub command: Command,
     pub received: Instant,

@@ -1,16 +1,17 @@
 //! `live`: the real-time runner and teach pendant (run it with `build/live`; docs/live.md).
 //!
 //! ```text
-//! live [--port N] [--listen ADDRESS] [--speed X|max] [--no-spin] [--record PATH] [--robot FMU] [--controller FMU]
+//! live [--port N] [--listen ADDRESS] [--speed X|max] [--no-spin] [--record PATH] [--programs DIR] [--robot FMU] [--controller FMU]
 //! live --bench SECONDS [--speed X] [--no-spin]      paced run, no server: the runner's figures (JSON)
 //! live --bench-commands N [--speed X] [--no-spin] [--no-fifo]   N jog presses over a local WebSocket: command to drive torque (JSON)
-//! live --batch N [--repeat R] [--csv PATH] [--record PATH]   experiment N as fast as possible (JSON figures)
+//! live --batch N|FILE.ls [--repeat R] [--csv PATH] [--record PATH]   experiment N or a program as fast as possible (JSON figures)
 //! ```
 
 use std::net::TcpListener;
 use std::path::PathBuf;
 use std::sync::atomic::{AtomicBool, Ordering};
 use std::sync::mpsc::sync_channel;
+use std::sync::Arc;
 use std::time::Instant;
 
 use live::closed_loop::STEP;
@@ -18,6 +19,7 @@ use live::fmi::Unpacked;
 use live::jog::Activity;
 use live::latency::Queued;
 use live::pacing::Speed;
+use live::program::Loaded;
 use live::protocol::Command;
 use live::runner::{realtime_priority, spawn_loop, Runner};
 use live::server::{serve, Site};
@@ -26,10 +28,10 @@ use live::server::{serve, Site};
 const DEFAULT_PORT: u16 = 8765;
 
 const USAGE: &str =
-    "usage: live [--port N] [--listen ADDRESS] [--speed X|max] [--no-spin] [--no-fifo] [--record PATH] [--robot FMU] [--controller FMU]
+    "usage: live [--port N] [--listen ADDRESS] [--speed X|max] [--no-spin] [--no-fifo] [--record PATH] [--programs DIR] [--robot FMU] [--controller FMU]
        live --bench SECONDS [--speed X] [--no-spin]
        live --bench-commands N [--speed X] [--no-spin] [--no-fifo]
-       live --batch EXPERIMENT [--repeat R] [--csv PATH] [--record PATH]
+       live --batch EXPERIMENT|FILE.ls [--repeat R] [--csv PATH] [--record PATH]
   --port N          port (default 8765), on 127.0.0.1 unless --listen
   --listen ADDRESS  listen on ADDRESS instead of 127.0.0.1 (e.g. 0.0.0.0: anyone on the network can drive the robot)
   --speed X|max     0.1..1 of real time (default 1), or max: as fast as possible
@@ -39,10 +41,20 @@ const USAGE: &str =
   --bench-commands N  serve on an ephemeral port of 127.0.0.1, press and release J1 N times from a WebSocket
                     client as the page does, print the command to drive torque latency (p50/p95/max, us) as JSON
   --batch N         run experiment N (1..11) as fast as possible, print its figures as JSON, --csv writes the outputs
+  --batch FILE.ls   the same for a TP program, the robot starting at rest at its start (the pendant's play_program)
   --repeat R        with --batch: run it R times, print the fastest, the median and the slowest
   --record PATH     record the session (every step's inputs and outputs, every command) into PATH, a CSV that
                     examples/python/live_replay.py replays through FMPy and examples/python/replay.py shows in 3D
+  --programs DIR    the folder the pendant's \"save program\" writes NAME.ls into (default target/programs)
   --robot, --controller  the FMUs (default target/fmu/FanucAM100iB.fmu, target/fmu/FanucAM100iBController.fmu)";
+
+/// What `--batch` runs.
+#[derive(Clone)]
+enum Batch {
+    Experiment(usize),
+    /// A program's path and the program read and planned.
+    Program(PathBuf, Arc<Loaded>),
+}
 
 struct Options {
     port: u16,
@@ -54,7 +66,8 @@ struct Options {
     controller: PathBuf,
     bench: Option<f64>,
     bench_commands: Option<usize>,
-    batch: Option<usize>,
+    batch: Option<Batch>,
+    programs: PathBuf,
     csv: Option<PathBuf>,
     record: Option<PathBuf>,
     repeat: usize,
@@ -76,6 +89,7 @@ fn options() -> Result<Options, String> {
         bench: None,
         bench_commands: None,
         batch: None,
+        programs: root().join("target/programs"),
         csv: None,
         record: None,
         repeat: 1,
@@ -118,13 +132,19 @@ fn options() -> Result<Options, String> {
             }
             "--batch" => {
                 let v = value("--batch")?;
-                o.batch = Some(
-                    v.parse()
-                        .ok()
-                        .filter(|n| (1..=11).contains(n))
-                        .ok_or(format!("--batch {v}: an experiment 1..11"))?,
-                );
+                o.batch = Some(if v.to_ascii_lowercase().ends_with(".ls") {
+                    let text = std::fs::read_to_string(&v).map_err(|e| format!("--batch {v}: {e}"))?;
+                    Batch::Program(v.clone().into(), Loaded::new(&text).map_err(|e| format!("--batch {v}: {e}"))?)
+                } else {
+                    Batch::Experiment(
+                        v.parse()
+                            .ok()
+                            .filter(|n| (1..=11).contains(n))
+                            .ok_or(format!("--batch {v}: an experiment 1..11, or a program FILE.ls"))?,
+                    )
+                });
             }
+            "--programs" => o.programs = value("--programs")?.into(),
             "--repeat" => {
                 let v = value("--repeat")?;
                 o.repeat =
@@ -161,8 +181,8 @@ fn run() -> Result<(), String> {
     let unpacked = root().join("target/live");
     let robot = Unpacked::open(&o.robot, &unpacked.join("robot"))?;
     let controller = Unpacked::open(&o.controller, &unpacked.join("controller"))?;
-    if let Some(no) = o.batch {
-        return batch(robot, controller, no, o.repeat, o.csv, o.record);
+    if let Some(what) = o.batch {
+        return batch(robot, controller, what, o.repeat, o.csv, o.record);
     }
     let urdf = std::fs::read_to_string(robot.dir.join("resources/FanucAM100iB.urdf"))
         .map_err(|e| format!("the robot FMU's URDF: {e}"))?;
@@ -204,7 +224,7 @@ fn run() -> Result<(), String> {
     let address = format!("{}:{}", o.listen, o.port);
     let listener = TcpListener::bind(&address).map_err(|e| format!("cannot listen on {address}: {e} (--port N)"))?;
     println!("live: the pendant is at http://{address}/ (Ctrl-C stops)");
-    let site = Site { assets: root().join("replay/dist"), urdf };
+    let site = Site { assets: root().join("replay/dist"), urdf, programs: o.programs };
     let looping = spawn_loop(runner, rx, shared.clone(), o.fifo)?;
     serve(listener, shared, tx, site);
     let (mut runner, r) = looping.join().map_err(|_| "the real-time loop panicked".to_string())?;
@@ -219,20 +239,21 @@ fn report_recording(runner: &mut Runner) -> Result<(), String> {
     Ok(())
 }
 
-/// Experiment `no` as fast as possible from its start pose, `repeat` times (the figures: the
-/// fastest, the median and the slowest; the outputs, CSV and recording of the first run).
+/// Experiment `no` (or a program) as fast as possible from its start pose, `repeat` times (the
+/// figures: the fastest, the median and the slowest; the outputs, CSV and recording of the
+/// first run).
 fn batch(
     robot: Unpacked,
     controller: Unpacked,
-    no: usize,
+    what: Batch,
     repeat: usize,
     csv: Option<PathBuf>,
     record: Option<PathBuf>,
 ) -> Result<(), String> {
-    let (rows, first) = batch_run(robot.clone(), controller.clone(), no, record)?;
+    let (rows, first) = batch_run(robot.clone(), controller.clone(), &what, record)?;
     let mut walls = vec![first];
     for _ in 1..repeat {
-        walls.push(batch_run(robot.clone(), controller.clone(), no, None)?.1);
+        walls.push(batch_run(robot.clone(), controller.clone(), &what, None)?.1);
     }
     walls.sort_by(f64::total_cmp);
     let (wall, median, slowest) = (walls[0], walls[walls.len() / 2], walls[walls.len() - 1]);
@@ -256,7 +277,9 @@ fn batch(
     }
     println!(
         "{}",
-        serde_json::json!({"experiment": no, "steps": rows.len() - 1, "step": STEP, "simulated": simulated,
+        serde_json::json!({"experiment": match &what { Batch::Experiment(no) => Some(*no), Batch::Program(..) => None },
+            "program": match &what { Batch::Program(path, _) => Some(path.display().to_string()), Batch::Experiment(_) => None },
+            "steps": rows.len() - 1, "step": STEP, "simulated": simulated,
             "repeat": repeat, "wall": wall, "rtf": simulated / wall, "wallMedian": median,
             "rtfMedian": simulated / median, "wallMax": slowest, "usPerStep": wall / (rows.len() - 1) as f64 * 1e6})
     );
@@ -268,17 +291,22 @@ fn batch(
 fn batch_run(
     robot: Unpacked,
     controller: Unpacked,
-    no: usize,
+    what: &Batch,
     record: Option<PathBuf>,
 ) -> Result<(Vec<live::closed_loop::Sample>, f64), String> {
-    let (start, _) = am100ib::control::experiment(no).map_err(|e| e.to_string())?;
+    let (start, command) = match what {
+        Batch::Experiment(no) => {
+            (am100ib::control::experiment(*no).map_err(|e| e.to_string())?.0, Command::Experiment(*no))
+        }
+        Batch::Program(_, p) => (*p.start(), Command::PlayProgram(p.clone())),
+    };
     let mut runner = Runner::new(robot, controller, Some(start), Speed::AsFastAsPossible, false)?;
     if let Some(path) = &record {
         runner.record_to(path)?;
     }
     runner.command(Queued::now(Command::Override(100.0)))?;
     let t0 = Instant::now();
-    runner.command(Queued::now(Command::Experiment(no)))?;
+    runner.command(Queued::now(command))?;
     let mut rows = Vec::with_capacity(20_000);
     rows.push(runner.lp.sample);
     while runner.lp.jog.activity != Activity::Idle {

@@ -2,8 +2,12 @@
 //! checked into [`Command`]s (every refusal names the field and the value), the server's
 //! messages written as JSON.
 
+use std::sync::Arc;
+
 use crate::closed_loop::Payload;
 use crate::pacing::Speed;
+use crate::program::{Loaded, Save};
+use am100ib::control::Termination;
 use serde_json::{json, Map, Value};
 
 /// Positions P[1]..P[MAX_POSITIONS] can be recorded.
@@ -21,8 +25,9 @@ pub enum Frame {
     Tool,
 }
 
-/// A command for the loop (plain data: it crosses a bounded channel without allocating).
-#[derive(Debug, Clone, Copy, PartialEq)]
+/// A command for the loop (it crosses a bounded channel without allocating: plain data, a
+/// loaded program behind an [`Arc`]).
+#[derive(Debug, Clone)]
 pub enum Command {
     /// Jog `axis` (1..6: J1..J6, or X Y Z W P R) in `dir` (+1 / -1); also a heartbeat.
     Jog {
@@ -43,6 +48,41 @@ pub enum Command {
     Experiment(usize),
     Payload(Payload),
     Speed(Speed),
+    /// Play a program read and planned by the server (hold to run, as a move): a move to its
+    /// start, then the program.
+    PlayProgram(Arc<Loaded>),
+}
+
+impl PartialEq for Command {
+    /// Field by field (no allocation: the loop compares commands); programs are equal when
+    /// they are the same loaded program or have the same text.
+    fn eq(&self, other: &Command) -> bool {
+        use Command as C;
+        match (self, other) {
+            (C::Jog { frame: a, axis: b, dir: c }, C::Jog { frame: d, axis: e, dir: f }) => (a, b, c) == (d, e, f),
+            (C::Stop, C::Stop) | (C::Disconnected, C::Disconnected) | (C::Heartbeat, C::Heartbeat) => true,
+            (C::Override(a), C::Override(b)) => a == b,
+            (C::Record(a), C::Record(b)) | (C::MoveTo(a), C::MoveTo(b)) | (C::Experiment(a), C::Experiment(b)) => {
+                a == b
+            }
+            (C::Payload(a), C::Payload(b)) => a == b,
+            (C::Speed(a), C::Speed(b)) => a == b,
+            (C::PlayProgram(a), C::PlayProgram(b)) => Arc::ptr_eq(a, b) || a.text == b.text,
+            _ => false,
+        }
+    }
+}
+
+/// What a message asks: a command for the loop, or something the server does itself.
+#[derive(Debug, Clone, PartialEq)]
+pub enum Request {
+    Command(Command),
+    /// The recorded positions as a `.LS` program: its text to the page, and to a file when
+    /// `file` (the programs folder, `live --programs DIR`).
+    SaveProgram {
+        save: Save,
+        file: bool,
+    },
 }
 
 impl Command {
@@ -59,6 +99,7 @@ impl Command {
             Command::Experiment(_) => "experiment",
             Command::Payload(_) => "payload",
             Command::Speed(_) => "speed",
+            Command::PlayProgram(_) => "play_program",
         }
     }
 }
@@ -92,8 +133,66 @@ fn integer(m: &Map<String, Value>, of: &str, field: &str, lo: i64, hi: i64) -> R
     Ok(x as usize)
 }
 
+fn string<'a>(m: &'a Map<String, Value>, of: &str, field: &str) -> Result<&'a str, Refusal> {
+    let v = m.get(field).ok_or_else(|| refuse(of, format!("{of}: the field {field:?} is missing")))?;
+    v.as_str().ok_or_else(|| refuse(of, format!("{of}: {field} = {} is not a string", shown(v))))
+}
+
+/// A value as a refusal quotes it: cut after 60 characters (a program text would flood it).
+fn shown(v: &Value) -> String {
+    let s = v.to_string();
+    match s.char_indices().nth(60) {
+        Some((cut, _)) => format!("{}...", &s[..cut]),
+        None => s,
+    }
+}
+
+/// The `save_program` message's fields.
+fn save_program(m: &Map<String, Value>, of: &str) -> Result<Request, Refusal> {
+    let name = string(m, of, "name")?;
+    am100ib::control::check_name(name).map_err(|e| refuse(of, format!("{of}: name: {e}")))?;
+    let linear = match string(m, of, "motion")? {
+        "J" => false,
+        "L" => true,
+        other => {
+            return Err(refuse(
+                of,
+                format!("{of}: motion = {other:?}: it is \"J\" (joint, speed in %) or \"L\" (linear, speed in mm/sec)"),
+            ))
+        }
+    };
+    let speed = if linear { number(m, of, "speed", 1.0, 2000.0)? } else { number(m, of, "speed", 1.0, 100.0)? };
+    let termination = match string(m, of, "termination")? {
+        "FINE" => Termination::Fine,
+        t => match t.strip_prefix("CNT").and_then(|n| n.parse::<u32>().ok()).filter(|n| *n <= 100) {
+            Some(n) => Termination::Cnt(n),
+            None => {
+                return Err(refuse(of, format!("{of}: termination = {t:?}: it is \"FINE\" or \"CNT0\"..\"CNT100\"")))
+            }
+        },
+    };
+    let flag = |field: &str| match m.get(field) {
+        None => Ok(false),
+        Some(Value::Bool(b)) => Ok(*b),
+        Some(v) => Err(refuse(of, format!("{of}: {field} = {}: it is true or false", shown(v)))),
+    };
+    let save = Save { name: name.to_string(), linear, speed, termination, overwrite: flag("overwrite")? };
+    Ok(Request::SaveProgram { save, file: flag("file")? })
+}
+
 /// Parses one text message: the command and the client's `id` to echo (if any).
 pub fn parse(text: &str) -> Result<(Command, Option<Value>), Refusal> {
+    match request(text)? {
+        (Request::Command(c), id) => Ok((c, id)),
+        (Request::SaveProgram { .. }, _) => {
+            Err(refuse("save_program", "save_program: not a command for the loop".into()))
+        }
+    }
+}
+
+/// Parses one text message: what it asks and the client's `id` to echo (if any). A
+/// `play_program`'s text is read and planned here (the refusal names its line).
+pub fn request(text: &str) -> Result<(Request, Option<Value>), Refusal> {
     let value: Value = serde_json::from_str(text)
         .map_err(|e| Refusal { of: None, message: format!("not JSON ({e}): every message is a JSON object") })?;
     let m = value
@@ -145,16 +244,21 @@ pub fn parse(text: &str) -> Result<(Command, Option<Value>), Refusal> {
             Some(Value::String(s)) if s == "max" => Command::Speed(Speed::AsFastAsPossible),
             _ => Command::Speed(Speed::RealTime(number(m, kind, "factor", 0.1, 1.0)?)),
         },
+        "play_program" => {
+            let text = string(m, kind, "text")?;
+            Command::PlayProgram(Loaded::new(text).map_err(|e| refuse(kind, format!("play_program: text: {e}")))?)
+        }
+        "save_program" => return Ok((save_program(m, kind)?, id)),
         other => {
             return Err(refuse(
                 other,
                 format!(
-                    "unknown message type {other:?}: jog, stop, heartbeat, override, record, move_to, experiment, payload, speed"
+                    "unknown message type {other:?}: jog, stop, heartbeat, override, record, move_to, experiment, payload, speed, play_program, save_program"
                 ),
             ))
         }
     };
-    Ok((command, id))
+    Ok((Request::Command(command), id))
 }
 
 /// The message that carries `c` (what [`parse`] reads back as `c`); `disconnected`, which no
@@ -177,6 +281,7 @@ pub fn message(c: &Command) -> Value {
         Command::Payload(p) => json!({"type": kind, "mass": p.mass, "com": p.com}),
         Command::Speed(Speed::AsFastAsPossible) => json!({"type": kind, "factor": "max"}),
         Command::Speed(Speed::RealTime(factor)) => json!({"type": kind, "factor": factor}),
+        Command::PlayProgram(ref p) => json!({"type": kind, "text": p.text}),
     }
 }
 
@@ -221,6 +326,9 @@ mod tests {
         for c in commands {
             assert_eq!(parse(&message(&c).to_string()).unwrap().0, c);
         }
+        let weld = include_str!("../../examples/programs/weld.ls");
+        let c = Command::PlayProgram(Loaded::new(weld).unwrap());
+        assert_eq!(parse(&message(&c).to_string()).unwrap().0, c);
         assert_eq!(message(&Command::Disconnected), json!({"type": "disconnected"}));
     }
 
@@ -237,5 +345,42 @@ mod tests {
         assert!(e(r#"{"type":"experiment","number":12}"#).contains("number = 12"));
         assert!(e(r#"{"type":"payload","mass":60,"com":[0,0,0]}"#).contains("mass = 60"));
         assert!(e(r#"{"type":"override","percent":"x"}"#).contains("not a number"));
+        // Programs: the text's line and reason.
+        assert!(e(r#"{"type":"play_program"}"#).contains("play_program: the field \"text\" is missing"));
+        assert!(e(r#"{"type":"play_program","text":5}"#).contains("play_program: text = 5 is not a string"));
+        let bad =
+            r#"{"type":"play_program","text":"/PROG X\n/MN\n   1:J P[1] 10% FINE ;\n   2:  R[1]=5 ;\n/POS\n/END\n"}"#;
+        assert!(
+            e(bad).starts_with("play_program: text: file line 4: program line 2: `R[1]=5` is not supported"),
+            "{}",
+            e(bad)
+        );
+        let save = |fields: &str| {
+            request(&format!(r#"{{"type":"save_program",{fields}}}"#)).map(|r| r.0).map_err(|r| r.message)
+        };
+        let ok = r#""name":"p1","motion":"L","speed":250,"termination":"CNT50""#;
+        assert_eq!(
+            save(ok).unwrap(),
+            Request::SaveProgram {
+                save: Save {
+                    name: "p1".into(),
+                    linear: true,
+                    speed: 250.0,
+                    termination: Termination::Cnt(50),
+                    overwrite: false
+                },
+                file: false
+            }
+        );
+        let refused = |fields: &str| save(fields).unwrap_err();
+        assert!(refused(&ok.replace("p1", "1 p")).contains("save_program: name: program name \"1 p\""));
+        assert!(refused(&ok.replace("\"L\"", "\"C\"")).contains("motion = \"C\""));
+        assert!(refused(&ok.replace("250", "2500")).contains("speed = 2500 is outside 1..2000"));
+        assert!(refused(&ok.replace("\"L\"", "\"J\"")).contains("speed = 250 is outside 1..100"));
+        assert!(refused(&ok.replace("CNT50", "CNT101")).contains("termination = \"CNT101\""));
+        assert!(refused(&format!("{ok},\"file\":1")).contains("file = 1: it is true or false"));
+        assert!(e(r#"{"type":"save_program","name":"A","motion":"J","speed":10,"termination":"FINE"}"#)
+            .contains("not a command for the loop"));
+        assert!(shown(&json!("x".repeat(100))).ends_with("xxx..."));
     }
 }

@@ -13,9 +13,10 @@ use std::time::Instant;
 
 use crate::closed_loop::{external_reference, ClosedLoop, Payload, Sample, STEP};
 use crate::fmi::Unpacked;
-use crate::jog::{Activity, Stop};
+use crate::jog::{Activity, Move, Stop};
 use crate::latency::{CommandLatency, Queued};
 use crate::pacing::{Figures, Pacer, Speed};
+use crate::program::Loaded;
 use crate::protocol::{Command, Frame, MAX_POSITIONS};
 use crate::recording::{Entry, Recorder, Source};
 use am100ib::robot::Vec6;
@@ -32,6 +33,10 @@ pub enum Notice {
     /// A payload change waits for the robot to be at rest.
     PayloadWhileMoving,
     PayloadSet(Payload),
+    /// A program's start is outside the limits (joint 1..6).
+    ProgramUnreachable {
+        joint: usize,
+    },
 }
 
 /// The runner's figures as shown (us, counts).
@@ -93,7 +98,10 @@ pub struct Published {
     pub stopped: Option<Stop>,
     pub override_fraction: f64,
     pub speed: Speed,
-    pub recorded: [bool; MAX_POSITIONS],
+    /// The recorded positions (controller angles, rad).
+    pub positions: [Option<[f64; 6]>; MAX_POSITIONS],
+    /// The program line running (the controller FMU's `program.line`), while a program plays.
+    pub program_line: Option<usize>,
     pub notice: Option<Notice>,
     pub summary: Summary,
     pub peak_torque: [f64; 6],
@@ -131,6 +139,8 @@ pub struct Runner {
     recorder: Option<Recorder>,
     /// Command to drive torque.
     pub latency: CommandLatency,
+    /// The program played last (its lines for [`Published::program_line`]).
+    program: Option<Arc<Loaded>>,
 }
 
 /// Raises the calling thread to `SCHED_FIFO` (priority 50) when allowed (root, or
@@ -191,6 +201,7 @@ impl Runner {
             fifo: false,
             recorder: None,
             latency: CommandLatency::default(),
+            program: None,
         })
     }
 
@@ -199,17 +210,14 @@ impl Runner {
     }
 
     fn published(&self, summary: Summary) -> Published {
-        let mut recorded = [false; MAX_POSITIONS];
-        for (k, p) in self.positions.iter().enumerate() {
-            recorded[k] = p.is_some();
-        }
         Published {
             sample: self.lp.sample,
             activity: self.lp.jog.activity,
             stopped: self.lp.jog.stopped,
             override_fraction: self.lp.jog.override_fraction,
             speed: self.pacer.speed(),
-            recorded,
+            positions: self.positions.map(|p| p.map(Into::into)),
+            program_line: self.program_line(),
             notice: self.notice,
             summary,
             peak_torque: self.lp.peak_torque,
@@ -237,6 +245,16 @@ impl Runner {
         Ok(())
     }
 
+    /// The program line running now, while a program plays (its move to the start excluded).
+    pub fn program_line(&self) -> Option<usize> {
+        match (self.lp.jog.activity, &self.program) {
+            (Activity::Moving { what: Move::Program, next: 1, t0, .. }, Some(p)) => {
+                Some(p.line_at(self.lp.sample.t - t0))
+            }
+            _ => None,
+        }
+    }
+
     /// Ends the recording (if any): the rows written and the steps the loop waited for the
     /// writer.
     pub fn finish_recording(&mut self) -> Result<Option<(u64, u64)>, String> {
@@ -261,7 +279,7 @@ impl Runner {
         let Queued { command: c, received } = queued;
         let wall = self.wall();
         if let Some(r) = &mut self.recorder {
-            r.record(Entry::Command { wall, command: c });
+            r.record(Entry::Command { wall, command: c.clone() });
         }
         let activity = self.lp.jog.activity;
         let before = external_reference(&self.lp.jog);
@@ -290,7 +308,7 @@ impl Runner {
         let wall = self.wall();
         let t = self.lp.sample.t;
         let jog = &mut self.lp.jog;
-        if c != Command::Disconnected {
+        if !matches!(c, Command::Disconnected) {
             jog.heartbeat(wall);
         }
         match c {
@@ -320,6 +338,14 @@ impl Runner {
                 }
             }
             Command::Speed(s) => self.pacer.set_speed(s),
+            Command::PlayProgram(p) => {
+                if jog.activity == Activity::Idle {
+                    match jog.play_program(t, &p.trajectory) {
+                        Err(Stop::Unreachable { joint }) => self.notice = Some(Notice::ProgramUnreachable { joint }),
+                        _ => self.program = Some(p),
+                    }
+                }
+            }
         }
         Ok(())
     }

@@ -22,10 +22,11 @@ use std::time::{Duration, Instant};
 use serde_json::{json, Value};
 use tungstenite::{Message, WebSocket};
 
-use crate::jog::{Activity, Stop};
+use crate::jog::{Activity, Move, Stop};
 use crate::latency::Queued;
 use crate::pacing::Speed;
-use crate::protocol::{self, Command, Refusal};
+use crate::program;
+use crate::protocol::{self, Command, Refusal, Request};
 use crate::runner::{Notice, Published, Shared};
 
 /// The state is sent every 15 ms (66.7 Hz).
@@ -40,6 +41,8 @@ pub struct Site {
     pub assets: PathBuf,
     /// The robot FMU's URDF text.
     pub urdf: String,
+    /// Where `save_program` writes its files (`live --programs DIR`).
+    pub programs: PathBuf,
 }
 
 struct Server {
@@ -237,27 +240,66 @@ impl Server {
     }
 
     fn handle(&self, text: &str, operator: bool, received: Instant) -> String {
-        match protocol::parse(text) {
-            Err(r) => protocol::error(&r),
-            Ok((c, id)) => {
-                if !operator {
-                    return protocol::error(&Refusal {
-                        of: Some(c.kind().into()),
-                        message: "view only: another page is the operator".into(),
-                    });
-                }
-                match self.commands.try_send(Queued { command: c, received }) {
-                    Ok(()) => protocol::ack(c.kind(), id),
-                    Err(TrySendError::Full(_)) => protocol::error(&Refusal {
-                        of: Some(c.kind().into()),
-                        message: "the loop's command queue is full: send again".into(),
-                    }),
-                    Err(TrySendError::Disconnected(_)) => {
-                        protocol::error(&Refusal { of: Some(c.kind().into()), message: "the loop has stopped".into() })
-                    }
-                }
+        let (request, id) = match protocol::request(text) {
+            Err(r) => return protocol::error(&r),
+            Ok(x) => x,
+        };
+        let kind = match &request {
+            Request::Command(c) => c.kind(),
+            Request::SaveProgram { .. } => "save_program",
+        };
+        if !operator {
+            return protocol::error(&Refusal {
+                of: Some(kind.into()),
+                message: "view only: another page is the operator".into(),
+            });
+        }
+        let c = match request {
+            Request::SaveProgram { save, file } => return self.save_program(&save, file, id),
+            Request::Command(c) => c,
+        };
+        // What the page is told of a program it plays: its name, duration, start and warnings.
+        let played = match &c {
+            Command::PlayProgram(p) => Some(json!({"name": p.name, "duration": p.trajectory.duration(),
+                "start": deg(p.start().as_slice()), "warnings": p.warnings})),
+            _ => None,
+        };
+        match self.commands.try_send(Queued { command: c, received }) {
+            Ok(()) => match played {
+                None => protocol::ack(kind, id),
+                Some(program) => json!({"type": "ack", "of": kind, "id": id, "program": program}).to_string(),
+            },
+            Err(TrySendError::Full(_)) => protocol::error(&Refusal {
+                of: Some(kind.into()),
+                message: "the loop's command queue is full: send again".into(),
+            }),
+            Err(TrySendError::Disconnected(_)) => {
+                protocol::error(&Refusal { of: Some(kind.into()), message: "the loop has stopped".into() })
             }
         }
+    }
+
+    /// The recorded positions as a program: its text, saved into the programs folder when
+    /// `file` (a refusal names what is wrong and changes nothing).
+    fn save_program(&self, save: &program::Save, file: bool, id: Option<Value>) -> String {
+        let of = "save_program";
+        let positions = self.shared.published.lock().unwrap().positions;
+        let refused =
+            |message: String| protocol::error(&Refusal { of: Some(of.into()), message: format!("{of}: {message}") });
+        let text = match program::text_of(&positions, save) {
+            Ok(t) => t,
+            Err(e) => return refused(e),
+        };
+        let path = if file {
+            match program::save_file(&self.site.programs, &save.name, &text, save.overwrite) {
+                Ok(p) => Some(p.display().to_string()),
+                Err(e) => return refused(e),
+            }
+        } else {
+            None
+        };
+        json!({"type": "program", "of": of, "id": id, "name": save.name.to_ascii_uppercase(), "text": text, "file": path})
+            .to_string()
     }
 }
 
@@ -284,10 +326,14 @@ pub fn status_text(p: &Published) -> String {
     let doing = match p.activity {
         Activity::Idle => "ready".to_string(),
         Activity::JointJog { axis, dir } => format!("jogging J{}{}", axis + 1, if dir > 0.0 { "+" } else { "-" }),
-        Activity::Moving { experiment: 0, .. } => "moving to the position".to_string(),
-        Activity::Moving { experiment, next, .. } => {
-            format!("experiment {experiment}: {}", if next == 0 { "to its start pose" } else { "running" })
+        Activity::Moving { what: Move::Position, .. } => "moving to the position".to_string(),
+        Activity::Moving { what: Move::Experiment(no), next, .. } => {
+            format!("experiment {no}: {}", if next == 0 { "to its start pose" } else { "running" })
         }
+        Activity::Moving { what: Move::Program, .. } => match p.program_line {
+            None => "program: to its start pose".to_string(),
+            Some(line) => format!("program: line {line}"),
+        },
         Activity::CartesianJog { tool, axis, dir, releasing } => format!(
             "jogging {} {}{}{}",
             if tool { "TOOL" } else { "WORLD" },
@@ -316,6 +362,9 @@ pub fn status_text(p: &Published) -> String {
         Some(Notice::NotRecorded(n)) => format!("; P[{n}] is not recorded yet"),
         Some(Notice::Recorded(n)) => format!("; P[{n}] recorded"),
         Some(Notice::Unreachable { index, joint }) => format!("; P[{index}]: J{joint} outside its limits"),
+        Some(Notice::ProgramUnreachable { joint }) => {
+            format!("; the program's start is outside the limits (J{joint}): jog nearer, or change its first position")
+        }
         Some(Notice::PayloadWhileMoving) => "; the payload is set at rest only: stop first".into(),
         Some(Notice::PayloadSet(pl)) => format!(
             "; payload {} kg at ({}, {}, {}) mm, robot and controller",
@@ -353,7 +402,9 @@ pub fn state_json(p: &Published) -> String {
         "stopped": p.stopped.map(|s| match s {
             Stop::Released => "released", Stop::HeartbeatLost => "heartbeat", Stop::JointLimit { .. } => "limit",
             Stop::Done => "done", Stop::Unreachable { .. } => "unreachable", Stop::Singular(_) => "singularity" }),
-        "recorded": p.recorded,
+        "recorded": p.positions.map(|q| q.is_some()),
+        "positions": p.positions.map(|q| q.map(|q| deg(&q))),
+        "programLine": p.program_line,
         "payload": {"mass": p.payload.mass, "com": p.payload.com},
         "runner": {"rtf": f.rtf, "computeP50": f.compute_p50, "computeP99": f.compute_p99, "computeMax": f.compute_max,
                    "lateP50": f.late_p50, "lateP99": f.late_p99, "lateP999": f.late_p999, "lateMax": f.late_max,

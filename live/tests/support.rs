@@ -55,7 +55,7 @@ impl Bench {
     pub fn hold(&mut self, c: Command, seconds: f64) {
         let n = (seconds / 0.04).round() as usize;
         for _ in 0..n {
-            self.run(Some(c), 0.04);
+            self.run(Some(c.clone()), 0.04);
         }
     }
 

@@ -3,8 +3,13 @@
 // sends the jog every 40 ms (the runner stops a jog 100 ms after the last one); a release sends
 // stop; a move or an experiment runs while the page sends its heartbeat every 40 ms.
 //
+// Programs: "Save program" asks the runner for the recorded positions as a .LS text
+// (save_program; the reply fills the text box and offers it as a download, and the runner saves
+// it into its programs folder when asked); "Play" sends the box's text (play_program), which the
+// runner reads, plans and plays after a move to its start; the line running is shown.
+//
 // window.live exposes the state to tests: last (the last state message), role, errors, acks,
-// and marks: {keyDown, sent, firstTorque, firstMotion} in performance.now() ms for the
+// program (the last save_program reply), played (the last play_program ack), and marks: {keyDown, sent, firstTorque, firstMotion} in performance.now() ms for the
 // key-to-screen latency (sent: the jog handed to the WebSocket).
 
 import uPlot from "uplot";
@@ -82,9 +87,17 @@ class Pendant {
       $("role").className = m.role;
     } else if (m.type === "ack") {
       this.acks++;
+      if (m.of === "play_program") this.playedProgram(m.program);
+    } else if (m.type === "program") {
+      this.savedProgram(m);
     } else if (m.type === "error") {
       this.errors.push(m);
       $("status").textContent = "refused: " + m.message;
+      if (m.of === "play_program" || m.of === "save_program") $("programInfo").textContent = "refused: " + m.message;
+      if (m.of === "save_program" && / exists: /.test(m.message) && this.lastSave &&
+          window.confirm(`${m.message}\n\nReplace it?`)) {
+        this.send({ ...this.lastSave, overwrite: true });
+      }
     } else if (m.type === "state") {
       this.states++;
       this.state(m);
@@ -111,6 +124,7 @@ class Pendant {
         mark.firstTorque = performance.now();
       }
     }
+    this.showProgramLine(m);
     const s = $("status");
     s.textContent = m.status;
     s.className = m.stopped && m.stopped !== "done" && m.stopped !== "released" ? "stopped" : "";
@@ -147,6 +161,47 @@ class Pendant {
 
   frame() {
     return document.querySelector("input[name=frame]:checked").value;
+  }
+
+  // The save_program reply: the text in the box, a download link.
+  savedProgram(m) {
+    this.program = m;
+    $("programText").value = m.text;
+    const a = $("download");
+    if (a.href) URL.revokeObjectURL(a.href);
+    a.href = URL.createObjectURL(new Blob([m.text], { type: "text/plain" }));
+    a.download = `${m.name}.ls`;
+    a.textContent = `download ${m.name}.ls`;
+    a.style.display = "";
+    $("programInfo").textContent = m.file ? `saved to ${m.file}` : "not saved to a file (the box has the text)";
+  }
+
+  // The play_program ack: what the runner read, planned and plays.
+  playedProgram(p) {
+    this.played = p;
+    this.programLines = {};
+    for (const line of $("programText").value.split("\n")) {
+      const n = /^\s*(\d+):(.*)$/.exec(line);
+      if (n) this.programLines[n[1]] = n[2].trim();
+    }
+    const warnings = p.warnings.length ? "\n" + p.warnings.join("\n") : "";
+    this.programHead = `${p.name}: ${p.duration.toFixed(2)} s from its start${warnings}`;
+    $("programInfo").textContent = this.programHead;
+  }
+
+  // The line running (programLine of the state), under the program's summary.
+  showProgramLine(m) {
+    if (!this.played) return;
+    const info = $("programInfo");
+    if (m.programLine === this.shownLine) return;
+    this.shownLine = m.programLine;
+    info.textContent = this.programHead;
+    if (m.programLine !== null) {
+      const span = document.createElement("div");
+      span.className = "line";
+      span.textContent = `line ${m.programLine}: ${this.programLines[m.programLine] || ""}`;
+      info.appendChild(span);
+    }
   }
 
   // Every 40 ms: the held jog again, or the heartbeat of a move. Called by a timer and on
@@ -243,6 +298,29 @@ class Pendant {
     $("moveTo").addEventListener("click", () => this.send({ type: "move_to", index: Number($("pIndex").value) }));
     $("run").addEventListener("click", () => this.send({ type: "experiment", number: Number($("experiment").value) }));
     $("stop").addEventListener("click", () => this.send({ type: "stop" }));
+    const unit = () => ($("progUnit").textContent = $("progMotion").value === "L" ? "mm/sec" : "%");
+    $("progMotion").addEventListener("change", unit);
+    $("saveProgram").addEventListener("click", () => {
+      const t = $("progTermination").value;
+      this.lastSave = {
+        type: "save_program",
+        name: $("progName").value,
+        motion: $("progMotion").value,
+        speed: Number($("progSpeed").value),
+        termination: t === "FINE" ? t : `CNT${Number($("progCnt").value)}`,
+        file: $("progFile").checked,
+      };
+      this.send(this.lastSave);
+    });
+    const load = (file) => file && file.text().then((text) => ($("programText").value = text));
+    $("programOpen").addEventListener("change", (e) => load(e.target.files[0]));
+    const box = $("programText");
+    box.addEventListener("dragover", (e) => e.preventDefault());
+    box.addEventListener("drop", (e) => {
+      e.preventDefault();
+      load(e.dataTransfer.files[0]);
+    });
+    $("playProgram").addEventListener("click", () => this.send({ type: "play_program", text: box.value }));
     $("payload").addEventListener("click", () =>
       this.send({
         type: "payload",

@@ -43,11 +43,7 @@ impl Loaded {
             .map_err(|e| format!("program line {}: {}", e.line, e.reason))?;
         let mut warnings = program.warnings;
         warnings.extend(plan.notes().iter().cloned());
-        let mut lines: Vec<(f64, usize)> = plan.moves().map(|m| (m.start_time, m.line)).collect();
-        if let Some(first) = program.steps.first() {
-            // The first step places the robot: its line until the first move starts.
-            lines.insert(0, (f64::NEG_INFINITY, first.line));
-        }
+        let lines: Vec<(f64, usize)> = plan.moves().map(|m| (m.start_time, m.line)).collect();
         let trajectory = Trajectory::program(plan, 0.0, 0.0).map_err(|e| e.to_string())?;
         Ok(Arc::new(Loaded { name: program.name, text: text.to_string(), trajectory, warnings, lines }))
     }
@@ -58,11 +54,16 @@ impl Loaded {
     }
 
     /// The program line running at `t` (s from the program's start): that of the last move
-    /// started by then (of two blended moves, the later), the last line after the end; the
-    /// meaning of the controller FMU's `program.line`. Allocates nothing.
-    pub fn line_at(&self, t: f64) -> usize {
+    /// started by then (of two blended by a CNT, the later; a WAIT's while it waits), `None`
+    /// before the start and after the end. The meaning of the controller FMU's
+    /// `program.line` (0 for `None` there; the same at every step: tests/python/test_live_programs.py).
+    /// Allocates nothing.
+    pub fn line_at(&self, t: f64) -> Option<usize> {
+        if !(0.0..=self.trajectory.duration()).contains(&t) {
+            return None;
+        }
         let k = self.lines.partition_point(|(start, _)| *start <= t);
-        self.lines[k.saturating_sub(1)].1
+        k.checked_sub(1).map(|k| self.lines[k].1)
     }
 }
 
@@ -142,10 +143,11 @@ mod tests {
         assert_eq!(p.name, "PENDANT1");
         assert_eq!(p.start().as_slice(), positions[0].unwrap());
         assert!(p.warnings.is_empty(), "{:?}", p.warnings);
-        // Line 3 places the robot; line 4 runs from 0 to the end, and stays after it.
+        // Line 3 places the robot; line 4 runs from 0 to the end; none before and after.
         let d = p.trajectory.duration();
         assert!(d > 0.1, "{d}");
-        assert_eq!([p.line_at(-1.0), p.line_at(0.0), p.line_at(d / 2.0), p.line_at(d + 1.0)], [3, 4, 4, 4]);
+        let at = [-1e-9, 0.0, d / 2.0, d, d + 1e-9].map(|t| p.line_at(t));
+        assert_eq!(at, [None, Some(4), Some(4), Some(4), None]);
         assert_eq!(*p.trajectory.stop(), Vec6::from(positions[3].unwrap()));
         assert!(text_of(&[None; 10], &save(false, 50.0)).unwrap_err().contains("no position is recorded"));
     }
@@ -160,7 +162,7 @@ mod tests {
         let moves: Vec<_> = p.trajectory.plan().unwrap().moves().collect();
         assert_eq!(moves.len(), 2);
         let mid = |m: &am100ib::control::MoveSummary| 0.5 * (m.start_time + m.end_time);
-        assert_eq!((p.line_at(mid(&moves[0])), p.line_at(mid(&moves[1]))), (4, 5));
+        assert_eq!((p.line_at(mid(&moves[0])), p.line_at(mid(&moves[1]))), (Some(4), Some(5)));
     }
 
     #[test]

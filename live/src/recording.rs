@@ -13,6 +13,11 @@
 //!   initialization, by variable name, and the start time;
 //! - `# command {"step", "wall", "command"}`: an operator's command (the protocol's message)
 //!   applied before row `step`'s inputs were set, at `wall` (the loop's clock, s);
+//! - `# program_start {"step", "time"}`: a played program's move to its start ends with row
+//!   `step` (the next row, at `time`: its reference is the move's last, the start at rest), and
+//!   the program's time 0 is `time`: the external reference of every row after it, while the
+//!   program runs, is the program's at the row's time less `time` (examples/python/live_program.py checks it against the
+//!   controller FMU playing the program's text);
 //! - a row: `step`, `time` (s), the robot's outputs at `time` (the measurement the controller
 //!   was given), the controller's other inputs then and its torque output, set on the robot for
 //!   the step from `time` ([`COLUMNS`]). Numbers are written so that they read back exactly
@@ -51,6 +56,9 @@ pub enum Entry {
     Command { wall: f64, command: Command },
     /// One step.
     Step(Row),
+    /// The program played starts at `time` (s, the loop's simulation time), the time of the
+    /// next row, the last of its move to its start.
+    ProgramStart { time: f64 },
 }
 
 /// The per-axis columns of a row after `step` and `time`, in order, and their values: the
@@ -187,6 +195,7 @@ fn write_entries(rx: Receiver<Entry>, mut out: BufWriter<File>) -> std::io::Resu
                 "# command {}",
                 json!({"step": step, "wall": wall, "command": protocol::message(&command)})
             )?,
+            Entry::ProgramStart { time } => writeln!(out, "# program_start {}", json!({"step": step, "time": time}))?,
             Entry::Step(row) => {
                 // `{:?}`: the shortest form that reads back as the same f64.
                 write!(out, "{step},{:?}", row.sample.t)?;

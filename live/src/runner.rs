@@ -248,9 +248,7 @@ impl Runner {
     /// The program line running now, while a program plays (its move to the start excluded).
     pub fn program_line(&self) -> Option<usize> {
         match (self.lp.jog.activity, &self.program) {
-            (Activity::Moving { what: Move::Program, next: 1, t0, .. }, Some(p)) => {
-                Some(p.line_at(self.lp.sample.t - t0))
-            }
+            (Activity::Moving { what: Move::Program, next: 1, t0, .. }, Some(p)) => p.line_at(self.lp.sample.t - t0),
             _ => None,
         }
     }
@@ -293,12 +291,22 @@ impl Runner {
     /// One step of the closed loop at the pendant's clock, recorded when recording.
     pub fn step(&mut self) -> Result<(), String> {
         let wall = self.wall();
+        let before = self.lp.jog.activity;
         self.lp.step(wall)?;
         if self.latency.waiting() {
             self.latency.stepped(Instant::now(), &self.lp.row.external);
         }
         if let Some(r) = &mut self.recorder {
             r.record(Entry::Step(self.lp.row));
+            // The move to a program's start ended with this step: the program's time 0 is the
+            // next row's time.
+            if let (
+                Activity::Moving { what: Move::Program, next: 0, .. },
+                Activity::Moving { what: Move::Program, next: 1, t0, .. },
+            ) = (before, self.lp.jog.activity)
+            {
+                r.record(Entry::ProgramStart { time: t0 });
+            }
         }
         Ok(())
     }

@@ -55,7 +55,8 @@ class RecordingError(ValueError):
 
 def read(path):
     """The recording as (head, events): head the `# recording` line's JSON; events in file
-    order, ("instantiate", {...}), ("command", {...}) or ("row", {column: float})."""
+    order, ("instantiate", {...}), ("command", {...}), ("program_start", {...}) or
+    ("row", {column: float})."""
     head, events = None, []
     with open(path, newline="") as f:
         lines = iter(enumerate(f, start=1))
@@ -77,7 +78,7 @@ def read(path):
                     raise RecordingError(f"{path} line {number}: # {kind}: not JSON ({e})") from None
                 if kind == "recording":
                     head = value
-                elif kind in ("instantiate", "command"):
+                elif kind in ("instantiate", "command", "program_start"):
                     events.append((kind, value))
                 continue
             fields = next(csv.reader([line]))
@@ -127,8 +128,10 @@ class Fmu:
                 self.slave.setInteger(vr, [int(value)])
             elif kind == "Boolean":
                 self.slave.setBoolean(vr, [bool(value)])
+            elif kind == "String":
+                self.slave.setString(vr, [str(value)])
             else:
-                raise RecordingError(f"{self.role} {name}: type {kind} is not one the runner sets")
+                raise RecordingError(f"{self.role} {name}: type {kind} is not one a recording sets")
         self.slave.setupExperiment(startTime=start_time)
         self.slave.enterInitializationMode()
 
@@ -157,11 +160,13 @@ def first_difference(row, names_, replayed):
     return None
 
 
-def replay(path, robot_fmu=None, controller_fmu=None, check=True):
+def replay(path, robot_fmu=None, controller_fmu=None, check=True, controller_values=None):
     """Replays the recording at `path`; returns {"steps", "instantiations", "commands",
     "seconds"} (its wall time, the instantiations in it) when every recorded output was reproduced to the
     bit, raises RecordingError at the first difference (or a file that is not a recording).
-    `check=False` only replays (examples/python/live_bench.py times FMPy's loop so)."""
+    `check=False` only replays (examples/python/live_bench.py times FMPy's loop so).
+    `controller_values` are set on the controller after the recorded ones at every
+    instantiation (examples/python/live_program.py has it play the program itself)."""
     head, events = read(path)
     step = float(head["step"])
     robot_fmu = pathlib.Path(robot_fmu or head["robot"]["fmu"])
@@ -181,10 +186,12 @@ def replay(path, robot_fmu=None, controller_fmu=None, check=True):
             if kind == "command":
                 counts["commands"] += 1
                 continue
+            if kind == "program_start":
+                continue
             if kind == "instantiate":
                 counts["instantiations"] += 1
                 robot.instantiate(e["robot"], e["time"])
-                controller.instantiate(e["controller"], e["time"])
+                controller.instantiate({**e["controller"], **(controller_values or {})}, e["time"])
                 robot.slave.exitInitializationMode()
                 controller.slave.exitInitializationMode()
                 outputs = robot.slave.getReal(out_vrs)

@@ -9,7 +9,8 @@
 // runner reads, plans and plays after a move to its start; the line running is shown.
 //
 // window.live exposes the state to tests: last (the last state message), role, errors, acks,
-// program (the last save_program reply), played (the last play_program ack), and marks: {keyDown, sent, firstTorque, firstMotion} in performance.now() ms for the
+// program (the last save_program reply), played (the last play_program ack), linesShown (the
+// program lines shown since), and marks: {keyDown, sent, firstTorque, firstMotion} in performance.now() ms for the
 // key-to-screen latency (sent: the jog handed to the WebSocket).
 
 import uPlot from "uplot";
@@ -179,6 +180,7 @@ class Pendant {
   // The play_program ack: what the runner read, planned and plays.
   playedProgram(p) {
     this.played = p;
+    this.linesShown = [];
     this.programLines = {};
     for (const line of $("programText").value.split("\n")) {
       const n = /^\s*(\d+):(.*)$/.exec(line);
@@ -198,9 +200,10 @@ class Pendant {
     info.textContent = this.programHead;
     if (m.programLine !== null) {
       const span = document.createElement("div");
-      span.className = "line";
+      span.id = "programLine";
       span.textContent = `line ${m.programLine}: ${this.programLines[m.programLine] || ""}`;
       info.appendChild(span);
+      this.linesShown.push(span.textContent);
     }
   }
 

@@ -58,7 +58,7 @@ class Client:
         self.ws = websocket.create_connection(f"ws://127.0.0.1:{port}/ws", timeout=5)
         self.ws.settimeout(0.01)
         self.hello = None
-        self.states, self.acks, self.errors = [], [], []
+        self.states, self.acks, self.errors, self.programs = [], [], [], []
         self.wait(lambda: self.hello is not None, 5)
 
     def pump(self, seconds):
@@ -73,7 +73,7 @@ class Client:
             except websocket.WebSocketTimeoutException:
                 continue
             {"hello": lambda m: setattr(self, "hello", m), "state": self.states.append,
-             "ack": self.acks.append, "error": self.errors.append}[m["type"]](m)
+             "ack": self.acks.append, "error": self.errors.append, "program": self.programs.append}[m["type"]](m)
 
     def wait(self, condition, seconds):
         end = time.monotonic() + seconds

@@ -37,15 +37,21 @@ def free_port():
         return s.getsockname()[1]
 
 
-@pytest.fixture(scope="module")
-def runner(fmu_path, controller_fmu_path):
+def start_runner(fmu_path, controller_fmu_path, *args):
+    """The runner on a free port of 127.0.0.1 with `args`, started: (process, port)."""
     assert LIVE.is_file(), f"{LIVE} is missing: cargo build --release -p live (build/test builds it)"
     port = free_port()
     p = subprocess.Popen([str(LIVE), "--port", str(port), "--robot", str(fmu_path),
-                          "--controller", str(controller_fmu_path)],
+                          "--controller", str(controller_fmu_path), *map(str, args)],
                          stdout=subprocess.PIPE, stderr=subprocess.STDOUT, text=True)
     line = p.stdout.readline()
     assert "http://127.0.0.1:" in line, f"the runner did not start: {line!r}"
+    return p, port
+
+
+@pytest.fixture(scope="module")
+def runner(fmu_path, controller_fmu_path):
+    p, port = start_runner(fmu_path, controller_fmu_path)
     yield port
     p.terminate()
     p.wait(timeout=10)

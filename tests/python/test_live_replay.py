@@ -12,13 +12,12 @@ Every loop is bounded in count and time; everything talks to 127.0.0.1 only.
 import math
 import pathlib
 import signal
-import subprocess
 import sys
 import time
 
 import pytest
 
-from test_live import LIVE, Client, free_port
+from test_live import Client, start_runner
 
 REPO = pathlib.Path(__file__).resolve().parents[2]
 sys.path.insert(0, str(REPO / "examples" / "python"))
@@ -45,15 +44,9 @@ def at_rest(c, seconds=5):
 @pytest.fixture(scope="module")
 def recording(fmu_path, controller_fmu_path, tmp_path_factory):
     """A session recorded by the runner, and the commands the client sent."""
-    assert LIVE.is_file(), f"{LIVE} is missing: cargo build --release -p live (build/test builds it)"
     path = tmp_path_factory.mktemp("live") / "session.csv"
-    port = free_port()
-    p = subprocess.Popen([str(LIVE), "--port", str(port), "--robot", str(fmu_path), "--controller",
-                          str(controller_fmu_path), "--record", str(path)],
-                         stdout=subprocess.PIPE, stderr=subprocess.STDOUT, text=True)
+    p, port = start_runner(fmu_path, controller_fmu_path, "--record", path)
     try:
-        line = p.stdout.readline()
-        assert "http://127.0.0.1:" in line, f"the runner did not start: {line!r}"
         c = Client(port)
         try:
             assert c.hello["role"] == "operator"

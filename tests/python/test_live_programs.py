@@ -16,7 +16,6 @@ positions saved as a .LS program and played, the same bits as the controller FMU
 
 Every loop is bounded in count and time; everything talks to 127.0.0.1 only.
 """
-import math
 import pathlib
 import signal
 import subprocess
@@ -26,7 +25,7 @@ import time
 import pytest
 
 from test_live import LIVE, Client, runner, start_runner  # noqa: F401 (the page's runner)
-from test_live_replay import JOG_PERIOD, at_rest, hold
+from test_live_replay import JOG_PERIOD, at_rest, hold, one_ulp_more
 from test_replay import browser, headless_chromium  # noqa: F401 (the same headless chromium)
 
 REPO = pathlib.Path(__file__).resolve().parents[2]
@@ -145,17 +144,9 @@ def test_the_streamed_reference_is_the_controller_fmus_playing_the_text(session,
 
 
 def test_a_streamed_reference_changed_by_one_ulp_is_caught(session, controller_fmu_path, tmp_path):
-    lines = session["recording"].read_text().split("\n")
-    columns = lines[0].split(",")
     _, events = live_replay.read(session["recording"])
     start = live_program.programs(events)[0]["start_step"]
-    k = next(i for i, line in enumerate(lines) if line.startswith(f"{start + 500},"))
-    fields = lines[k].split(",")
-    j = columns.index("reference[2].external.speed")
-    fields[j] = repr(math.nextafter(float(fields[j]), math.inf))
-    lines[k] = ",".join(fields)
-    changed = tmp_path / "changed.csv"
-    changed.write_text("\n".join(lines))
+    changed = one_ulp_more(session["recording"], start + 500, "reference[2].external.speed", tmp_path / "changed.csv")
     with pytest.raises(live_replay.RecordingError, match=rf"row {start + 500} .*reference\[2\]\.speed"):
         live_program.check_reference(changed, controller_fmu_path)
 

@@ -103,16 +103,21 @@ def test_the_recording_replays_through_fmpy_to_the_bit(recording, fmu_path, cont
     assert n["instantiations"] == 2 and n["steps"] > 2000 and n["commands"] > 10, n
 
 
-def test_a_value_changed_by_one_ulp_is_caught(recording, fmu_path, controller_fmu_path, tmp_path):
+def one_ulp_more(recording, step, column, path):
+    """A copy of `recording` at `path` with `column` of row `step` one ulp larger."""
     lines = recording.read_text().split("\n")
     columns = lines[0].split(",")
-    k = next(i for i, line in enumerate(lines) if line.startswith("1500,"))
+    k = next(i for i, line in enumerate(lines) if line.startswith(f"{step},"))
     fields = lines[k].split(",")
-    j = columns.index("motor[2].torque")
+    j = columns.index(column)
     fields[j] = repr(math.nextafter(float(fields[j]), math.inf))
     lines[k] = ",".join(fields)
-    changed = tmp_path / "changed.csv"
-    changed.write_text("\n".join(lines))
+    path.write_text("\n".join(lines))
+    return path
+
+
+def test_a_value_changed_by_one_ulp_is_caught(recording, fmu_path, controller_fmu_path, tmp_path):
+    changed = one_ulp_more(recording, 1500, "motor[2].torque", tmp_path / "changed.csv")
     with pytest.raises(live_replay.RecordingError, match=r"step 1500 .*motor\[2\]\.torque recorded"):
         live_replay.replay(changed, fmu_path, controller_fmu_path)
 

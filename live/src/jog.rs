@@ -14,7 +14,7 @@
 //!   left), and stops with the message [`Stop::JointLimit`].
 //! - **Controlled stop.** Every axis ramps its speed to zero at its ramp acceleration, then
 //!   holds.
-//! - **Moves.** A move to a pose (a recorded P[n], an experiment's start) is the controller
+//! - **Moves.** A move to a pose (a recorded `P[n]`, an experiment's start) is the controller
 //!   library's synchronised point-to-point trajectory (quintic, every axis within the override
 //!   of its maximum speed) from the reference at rest; an experiment is the move to its start
 //!   pose, then its own trajectory (100 % override of the experiment's definition scaled by the

@@ -80,7 +80,7 @@ pub struct Save {
     pub overwrite: bool,
 }
 
-/// The `.LS` text of the recorded positions (P[n] in their order, each once, the unrecorded
+/// The `.LS` text of the recorded positions (`P[n]` in their order, each once, the unrecorded
 /// skipped) as `save` says; refused without any position.
 pub fn text_of(positions: &[Option<[f64; 6]>], save: &Save) -> Result<String, String> {
     let moves: Vec<WrittenMove> = positions

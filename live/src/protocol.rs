@@ -10,7 +10,7 @@ use crate::program::{Loaded, Save};
 use am100ib::control::Termination;
 use serde_json::{json, Map, Value};
 
-/// Positions P[1]..P[MAX_POSITIONS] can be recorded.
+/// Positions `P[1]`..`P[MAX_POSITIONS]` can be recorded.
 pub const MAX_POSITIONS: usize = 10;
 /// The largest payload accepted (kg): the AM100iB's rated 6 kg with a margin for tooling.
 pub const MAX_PAYLOAD: f64 = 10.0;

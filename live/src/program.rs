@@ -28,8 +28,6 @@ pub struct Loaded {
     pub trajectory: Trajectory,
     /// What the reader skipped and the planner changed, one line each.
     pub warnings: Vec<String>,
-    /// (start time, program line) of each planned move, in time order.
-    lines: Vec<(f64, usize)>,
 }
 
 impl Loaded {
@@ -43,9 +41,8 @@ impl Loaded {
             .map_err(|e| format!("program line {}: {}", e.line, e.reason))?;
         let mut warnings = program.warnings;
         warnings.extend(plan.notes().iter().cloned());
-        let lines: Vec<(f64, usize)> = plan.moves().map(|m| (m.start_time, m.line)).collect();
         let trajectory = Trajectory::program(plan, 0.0, 0.0).map_err(|e| e.to_string())?;
-        Ok(Arc::new(Loaded { name: program.name, text: text.to_string(), trajectory, warnings, lines }))
+        Ok(Arc::new(Loaded { name: program.name, text: text.to_string(), trajectory, warnings }))
     }
 
     /// The program's start (controller angles): the first step's target.
@@ -59,11 +56,7 @@ impl Loaded {
     /// `program.line` (0 for `None` there; the same at every step: tests/python/test_live_programs.py).
     /// Allocates nothing.
     pub fn line_at(&self, t: f64) -> Option<usize> {
-        if !(0.0..=self.trajectory.duration()).contains(&t) {
-            return None;
-        }
-        let k = self.lines.partition_point(|(start, _)| *start <= t);
-        k.checked_sub(1).map(|k| self.lines[k].1)
+        self.trajectory.plan().and_then(|plan| plan.line_at(t))
     }
 }
 

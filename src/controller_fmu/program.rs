@@ -75,14 +75,10 @@ pub fn declare_line<D: 'static>(t: &mut Table<D>, line: fn(&D) -> i32) {
         .computed(move |m: &D| line(m));
 }
 
-/// The program line of the move running at `t` (s from the plan's start): the later of two
-/// blended by a CNT (the one the overlap leads into, as [`MotionPlan::sample`] finds it), a
-/// WAIT's line while it waits, 0 before and after the plan. Without allocating.
+/// `program.line` at `t` (s from the plan's start): [`MotionPlan::line_at`], 0 before and
+/// after the plan.
 pub fn line_at(plan: &MotionPlan, t: f64) -> i32 {
-    if !(0.0..=plan.duration()).contains(&t) {
-        return 0;
-    }
-    plan.moves().take_while(|m| m.start_time <= t).last().map_or(0, |m| m.line as i32)
+    plan.line_at(t).map_or(0, |line| line as i32)
 }
 
 /// The last plan made, with what it was made of; derived from the parameters, so neither in

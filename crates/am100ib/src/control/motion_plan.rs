@@ -575,6 +575,14 @@ impl MotionPlan {
         }
     }
 
+    /// The program line running at `t` (s from the plan's start): that of the move
+    /// [`MotionPlan::sample`] evaluates there (of two blended by a CNT, the later, which the
+    /// overlap leads into; a WAIT's while it waits), `None` before the start and after the
+    /// end. Without allocating.
+    pub fn line_at(&self, t: f64) -> Option<usize> {
+        self.active(t).map(|k| self.segments[k].line)
+    }
+
     /// The tool pose the plan asks for at `t` (of the angles at `t`).
     pub fn tcp_pose(&self, t: f64) -> Pose {
         tcp_pose_from_controller(&self.params, &self.angles(t))

@@ -104,15 +104,15 @@ def check_fmus(robot_fmu, controller_fmu=None):
 
 
 class Slave:
-    """An FMU2Slave by variable name (Real and Integer)."""
+    """An FMU2Slave by variable name (Real, Integer and String)."""
 
-    def __init__(self, path, instance_name):
+    def __init__(self, path, instance_name, logging_on=False):
         self.md = read_model_description(path)
         self.vars = {v.name: v for v in self.md.modelVariables}
         self.dir = extract(path)
         self.fmu = FMU2Slave(guid=self.md.guid, unzipDirectory=self.dir,
                              modelIdentifier=self.md.coSimulation.modelIdentifier, instanceName=instance_name)
-        self.fmu.instantiate()
+        self.fmu.instantiate(loggingOn=logging_on)
 
     def vrs(self, names):
         return [self.vars[n].valueReference for n in names]
@@ -120,13 +120,25 @@ class Slave:
     def set(self, values):
         reals = {n: v for n, v in values.items() if self.vars[n].type == "Real"}
         ints = {n: v for n, v in values.items() if self.vars[n].type in ("Integer", "Enumeration")}
+        strings = {n: v for n, v in values.items() if self.vars[n].type == "String"}
         if reals:
             self.fmu.setReal(self.vrs(reals), [float(v) for v in reals.values()])
         if ints:
             self.fmu.setInteger(self.vrs(ints), [int(v) for v in ints.values()])
+        if strings:
+            self.fmu.setString(self.vrs(strings), [str(v) for v in strings.values()])
 
     def get(self, names):
-        return np.array(self.fmu.getReal(self.vrs(names)))
+        """The values of `names` (Reals, or Integers as floats) as one float array."""
+        ints = [k for k, n in enumerate(names) if self.vars[n].type in ("Integer", "Enumeration")]
+        if not ints:
+            return np.array(self.fmu.getReal(self.vrs(names)))
+        values = np.empty(len(names))
+        reals = sorted(set(range(len(names))) - set(ints))
+        if reals:
+            values[reals] = self.fmu.getReal(self.vrs([names[k] for k in reals]))
+        values[ints] = self.fmu.getInteger(self.vrs([names[k] for k in ints]))
+        return values
 
     def initialize(self, start_values):
         """setupExperiment(0), start values, enter/exit initialization (simulate_ssp's order)."""
@@ -144,12 +156,19 @@ class Slave:
 
 
 class FmuController:
-    """The controller FMU. `parameters`: its start values (trajectory.experiment, ...)."""
+    """The controller FMU. `parameters`: its start values (trajectory.experiment, ...);
+    `logging_on`: its warnings logged too (errors always are). After initialization,
+    `duration` is its trajectory.duration and `start` its reference at time 0 (the start pose)."""
 
-    def __init__(self, path, parameters):
-        self.slave = Slave(path, "controller")
-        self.slave.initialize(parameters)
-        self.duration = float(self.slave.get(["trajectory.duration"])[0])
+    def __init__(self, path, parameters, logging_on=False):
+        self.slave = Slave(path, "controller", logging_on)
+        try:
+            self.slave.initialize(parameters)
+            self.duration = float(self.slave.get(["trajectory.duration"])[0])
+            self.start = self.slave.get(REFERENCES)
+        except BaseException:
+            self.slave.close()
+            raise
 
     def output(self, t, angle, speed):
         self.slave.set(dict(zip(ANGLES + SPEEDS, np.concatenate([angle, speed]))))
@@ -226,13 +245,16 @@ class PdController:
         pass
 
 
-def simulate(robot_fmu, controller, robot_start, stop_time, step=STEP, ordering="sequential"):
+def simulate(robot_fmu, controller, robot_start, stop_time, step=STEP, ordering="sequential",
+             robot_outputs=ROBOT_OUTPUTS, controller_outputs=()):
     """Runs the robot FMU with `controller` from 0 to stop_time. `robot_start`: the robot's
     start values (its parameters joint[i].initialAngle are the start pose).
-    Returns a structured array: time, the ROBOT_OUTPUTS, drive[i].torque (held over the
+    Returns a structured array: time, the `robot_outputs`, drive[i].torque (held over the
     step that starts at that row; for the last row, the controller's output there),
-    reference[i].angle and tracking[i].error = reference - measured angle (rad)."""
+    reference[i].angle, the `controller_outputs` (further outputs of a controller FMU, read
+    with its torques) and tracking[i].error = reference - measured angle (rad)."""
     robot = Slave(robot_fmu, "robot")
+    robot_outputs, controller_outputs = list(robot_outputs), list(controller_outputs)
     try:
         robot.initialize(robot_start)
         rows = []
@@ -242,10 +264,11 @@ def simulate(robot_fmu, controller, robot_start, stop_time, step=STEP, ordering=
                 t = k * step
                 measured = robot.get(ANGLES + SPEEDS)
                 torque, ref = controller.output(t, measured[:6], measured[6:])
+                further = controller.slave.get(controller_outputs) if controller_outputs else []
                 robot.set(dict(zip(TORQUES, torque)))
                 # Outputs after the torques are set: motor torques, currents and voltages
                 # are those of the step that starts here.
-                rows.append(np.concatenate([[t], robot.get(ROBOT_OUTPUTS), torque, ref]))
+                rows.append(np.concatenate([[t], robot.get(robot_outputs), torque, ref, further]))
                 if k == n:
                     break
                 robot.fmu.doStep(currentCommunicationPoint=t, communicationStepSize=step)
@@ -258,23 +281,24 @@ def simulate(robot_fmu, controller, robot_start, stop_time, step=STEP, ordering=
             while t < stop_time:
                 robot.set(dict(zip(TORQUES, torque)))
                 robot.fmu.doStep(currentCommunicationPoint=t, communicationStepSize=step)
-                y = robot.get(ROBOT_OUTPUTS)
+                y = robot.get(robot_outputs)
                 controller.slave.set(dict(zip(ANGLES + SPEEDS, np.concatenate([angle, speed]))))
                 controller.advance(t, step)
-                out = controller.slave.get(TORQUES + REFERENCES)
+                out = controller.slave.get(TORQUES + REFERENCES + controller_outputs)
                 angle, speed, torque = y[:6], y[6:12], out[:6]
-                rows.append(np.concatenate([[t + step], y, torque, out[6:]]))
+                rows.append(np.concatenate([[t + step], y, out]))
                 t += step
         else:
             raise ValueError(f"ordering {ordering!r}: 'sequential' or 'ssp'")
     finally:
         robot.close()
-    return to_result(np.array(rows))
+    return to_result(np.array(rows), ["time"] + robot_outputs + TORQUES + REFERENCES + controller_outputs)
 
 
-def to_result(rows):
-    """Structured array from rows [time, ROBOT_OUTPUTS, torques, references]."""
-    columns = ["time"] + ROBOT_OUTPUTS + TORQUES + REFERENCES
+def to_result(rows, columns=None):
+    """Structured array from rows [time, ROBOT_OUTPUTS, torques, references] (or of the given
+    `columns`, which hold those), with the tracking errors."""
+    columns = columns or ["time"] + ROBOT_OUTPUTS + TORQUES + REFERENCES
     result = np.zeros(len(rows), dtype=[(c, np.float64) for c in columns + names("tracking[{}].error")])
     for j, c in enumerate(columns):
         result[c] = rows[:, j]

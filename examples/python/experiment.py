@@ -53,6 +53,11 @@ def summary(result, stop, no, controller):
 
 def print_summary(s, out=sys.stdout):
     print(f"experiment {s['experiment']} ({s['controller']} controller, 1 ms step), {s['duration_s']:.3f} s:", file=out)
+    print_figures(s, out)
+
+
+def print_figures(s, out=sys.stdout):
+    """The summary's lines after its heading (build/demo --program prints them too)."""
     print(f"  max tracking error {s['max_tracking_error_deg']:.2e} deg, final error {s['final_error_deg']:.2e} deg", file=out)
     print("  peak motor torque (N.m): " + ", ".join(f"J{i} {s[f'peak_motor_torque_J{i}_Nm']:.2f}" for i in AXES), file=out)
     print(f"  drive energy {s['drive_energy_J']:.1f} J, electrical energy {s['electrical_energy_J']:.1f} J, "
@@ -87,8 +92,18 @@ def plot(result, path, title):
     matplotlib.use("Agg")
     import matplotlib.pyplot as plt
 
-    t = result["time"]
     fig, axes = plt.subplots(len(PANELS), len(GROUPS), sharex=True, figsize=(13, 15), constrained_layout=True)
+    draw_panels(axes, result)
+    fig.suptitle(title)
+    path.parent.mkdir(parents=True, exist_ok=True)
+    fig.savefig(path, dpi=90)
+    plt.close(fig)
+
+
+def draw_panels(axes, result):
+    """The PANELS of a run into `axes` (one row per panel, one column per GROUPS entry), the
+    time axis labelled under the last row."""
+    t = result["time"]
     for row, (label, pattern, scale, second) in enumerate(PANELS):
         for col, (group, joints) in enumerate(GROUPS):
             ax = axes[row][col]
@@ -102,19 +117,15 @@ def plot(result, path, title):
             if row == 0:
                 ax.set_title(group)
                 ax.legend(ncol=3, fontsize="small", loc="best")
-    for ax in axes[-1]:
+    for ax in axes[len(PANELS) - 1]:
         ax.set_xlabel("time (s)")
-    fig.suptitle(title)
-    path.parent.mkdir(parents=True, exist_ok=True)
-    fig.savefig(path, dpi=90)
-    plt.close(fig)
 
 
 def title(no, kind):
     return f"Fanuc AM100iB, experiment {no} ({kind} controller)"
 
 
-def write_replay(result, robot_fmu, path, no, kind):
+def write_replay(result, robot_fmu, path, page_title):
     """Writes the run's 3D replay page to `path` and returns it; without the viewer's bundle
     (build/replay) says so and returns None: the run's other results are still worth having."""
     import replay
@@ -122,7 +133,7 @@ def write_replay(result, robot_fmu, path, no, kind):
         print(f"  no 3D replay page: {replay.BUNDLE} is not built (run build/replay, then "
               f"examples/python/replay.py {robot_fmu} {pathlib.Path(path).with_suffix('.csv')})")
         return None
-    return replay.write(result, robot_fmu, path, title(no, kind))
+    return replay.write(result, robot_fmu, path, page_title)
 
 
 def experiment(robot_fmu, no, controller_fmu=None, out=pathlib.Path("results"), quiet=False, replay_page=True):
@@ -134,7 +145,7 @@ def experiment(robot_fmu, no, controller_fmu=None, out=pathlib.Path("results"), 
     files = [out / f"experiment{no:02d}.{ext}" for ext in ("csv", "png", "html")]
     write_csv(result, files[0])
     plot(result, files[1], title(no, kind))
-    page = write_replay(result, robot_fmu, files[2], no, kind) if replay_page else None
+    page = write_replay(result, robot_fmu, files[2], title(no, kind)) if replay_page else None
     s = summary(result, stop, no, kind)
     if not quiet:
         print_summary(s)

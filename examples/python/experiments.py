@@ -141,7 +141,7 @@ def run_all(robot_fmu, controller_fmu=None, out="results/experiments", experimen
         (out / f"experiment{no:02d}.csv").write_bytes(csv_bytes)
         (out / f"experiment{no:02d}.png").write_bytes(png_bytes)
         experiment.write_replay(replay.read_csv(out / f"experiment{no:02d}.csv"), robot_fmu,
-                                out / f"experiment{no:02d}.html", no, s["controller"])
+                                out / f"experiment{no:02d}.html", experiment.title(no, s["controller"]))
         summaries.append(s)
     write_tables(summaries, out)
     return summaries

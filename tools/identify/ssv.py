@@ -20,16 +20,27 @@ SSC_NS = "http://ssp-standard.org/SSP1/SystemStructureCommon"
 BASE_UNITS = ("kg", "m", "s", "A", "K", "mol", "cd", "rad")
 
 
+# Characters of a String value written as character references: an XML parser turns a line
+# break or tab written as such in an attribute value into a space (XML 1.0, 3.3.3), a
+# reference it keeps.
+ATTRIBUTE_REFERENCES = {"\n": "&#10;", "\r": "&#13;", "\t": "&#9;"}
+
+
 def ssv_text(values, name, description=""):
     """The text of the parameter set `name` of `values` ({parameter: value}; a Python int is an
-    ssv:Integer, any other number an ssv:Real written exactly), `description` as a comment."""
+    ssv:Integer, a str an ssv:String (line breaks and tabs kept, as ATTRIBUTE_REFERENCES), any
+    other number an ssv:Real written exactly), `description` as a comment."""
     lines = ['<?xml version="1.0" encoding="UTF-8"?>']
     if description:
         lines.append(f"<!-- {escape(description).replace('--', '- -')} -->")
     lines += [f'<ssv:ParameterSet xmlns:ssv="{SSV_NS}" version="1.0" name={quoteattr(name)}>', "  <ssv:Parameters>"]
     for n, v in values.items():
-        kind, text = ("Integer", str(v)) if isinstance(v, int) else ("Real", repr(float(v)))
-        lines.append(f'    <ssv:Parameter name={quoteattr(n)}><ssv:{kind} value="{text}"/></ssv:Parameter>')
+        if isinstance(v, str):
+            kind, text = "String", quoteattr(v, ATTRIBUTE_REFERENCES)
+        else:
+            kind, text = ("Integer", str(v)) if isinstance(v, int) else ("Real", repr(float(v)))
+            text = f'"{text}"'
+        lines.append(f'    <ssv:Parameter name={quoteattr(n)}><ssv:{kind} value={text}/></ssv:Parameter>')
     lines += ["  </ssv:Parameters>", "</ssv:ParameterSet>", ""]
     return "\n".join(lines)
 

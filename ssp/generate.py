@@ -1,6 +1,7 @@
 """Writes the robot-and-controller system as an SSP 1.0 file (target/ssp/RobotWithController.ssp).
 
-usage: python ssp/generate.py ROBOT_FMU CONTROLLER_FMU [--experiment N] [--variant NAME|PATH] [--out PATH]
+usage: python ssp/generate.py ROBOT_FMU CONTROLLER_FMU [--experiment N | --program FILE.ls]
+           [--variant NAME|PATH] [--out PATH]
 
 The .ssp is a zip of:
 - SystemStructure.ssd: the system `RobotWithController` with two components,
@@ -21,6 +22,13 @@ The .ssp is a zip of:
      parameter table as the robot does), so both get the same values from one place;
   2. the robot's start pose, its parameters joint[i].initialAngle = the experiment's start pose;
   3. the controller's trajectory.experiment, override and dwells.
+  With --program FILE.ls, the program instead of an experiment: 2. is the program's start (the
+  controller's reference at time 0 once it has planned the program), 3. the controller's String
+  parameter trajectory.program (the file's text, its line breaks and tabs as character
+  references, which every XML parser gives back) and the dwells; the stop time is the
+  controller's trajectory.duration for it, the robot records its tool frame and TCP velocity
+  too and the controller its TCP reference and program.line (examples/python/program.py), and
+  a program the controller refuses writes no .ssp (its message names the line).
   Each FMU takes the names it has: libcosim applies a component's first binding only, so
   everything a component needs is in that one binding, and skips the names the FMU does not
   have with a warning (the robot has no trajectory.*, the controller no joint[i].initialAngle);
@@ -40,6 +48,7 @@ from xml.sax.saxutils import quoteattr
 HERE = pathlib.Path(__file__).resolve().parent
 sys.path.insert(0, str(HERE.parent / "examples" / "python"))
 import closed_loop  # noqa: E402
+import program  # noqa: E402
 sys.path.insert(0, str(HERE.parent))
 from tools.identify.ssv import check_dimensions, read_parameter_set, ssv_text  # noqa: E402
 from closed_loop import (ANGLES, DWELL_AFTER, DWELL_BEFORE, INITIAL_ANGLES, ROBOT_OUTPUTS,  # noqa: E402
@@ -63,10 +72,13 @@ def controller_parameters(no, override=1.0, dwell_before=DWELL_BEFORE, dwell_aft
             "trajectory.dwellBefore": dwell_before, "trajectory.dwellAfter": dwell_after}
 
 
-def _connectors(inputs, outputs):
+def _connectors(inputs, outputs, integers=()):
+    """The connectors, Reals but for the `integers`."""
+    def kind(n):
+        return "Integer" if n in integers else "Real"
     lines = ["      <ssd:Connectors>"]
-    lines += [f'        <ssd:Connector name={quoteattr(n)} kind="input"><ssc:Real/></ssd:Connector>' for n in inputs]
-    lines += [f'        <ssd:Connector name={quoteattr(n)} kind="output"><ssc:Real/></ssd:Connector>' for n in outputs]
+    lines += [f'        <ssd:Connector name={quoteattr(n)} kind="input"><ssc:{kind(n)}/></ssd:Connector>' for n in inputs]
+    lines += [f'        <ssd:Connector name={quoteattr(n)} kind="output"><ssc:{kind(n)}/></ssd:Connector>' for n in outputs]
     return lines + ["      </ssd:Connectors>"]
 
 
@@ -137,23 +149,27 @@ def check_variant(robot_fmu, controller_fmu, variant=DEFAULT_VARIANT):
     check_dimensions(read_model_description(str(robot_fmu)), dimensions, variant_path(variant))
 
 
-def ssd(no, stop_time, step=STEP, variant=DEFAULT_VARIANT):
-    """The text of SystemStructure.ssd for experiment `no`."""
-    controller_outputs = TORQUES + [f"reference[{i}].angle" for i in range(1, 7)]
+def ssd(subject, stop_time, step=STEP, variant=DEFAULT_VARIANT, programmed=False):
+    """The text of SystemStructure.ssd for `subject` (an experiment number, or a program's file
+    name when `programmed`: then with the program's further connectors)."""
+    robot_outputs, controller_outputs = ROBOT_OUTPUTS, TORQUES + [f"reference[{i}].angle" for i in range(1, 7)]
+    if programmed:
+        robot_outputs, controller_outputs = program.ROBOT_OUTPUTS, controller_outputs + program.CONTROLLER_OUTPUTS
+    what = f"program {subject}" if programmed else f"experiment {subject} of the paper"
     lines = ['<?xml version="1.0" encoding="UTF-8"?>',
              '<ssd:SystemStructureDescription xmlns:ssc="http://ssp-standard.org/SSP1/SystemStructureCommon"',
              '    xmlns:ssd="http://ssp-standard.org/SSP1/SystemStructureDescription"',
              '    xmlns:ssv="http://ssp-standard.org/SSP1/SystemStructureParameterValues"',
              f'    xmlns:osp="{OSP_NS}"',
              f'    version="1.0" name="{NAME}" generationTool="ssp/generate.py">',
-             f'  <ssd:System name="{NAME}" description="Fanuc AM100iB robot FMU driven by its computed-torque controller FMU, experiment {no} of the paper, variant {variant_path(variant).stem}">',
+             f'  <ssd:System name="{NAME}" description={quoteattr(f"Fanuc AM100iB robot FMU driven by its computed-torque controller FMU, {what}, variant {variant_path(variant).stem}")}>',
              "  <ssd:Elements>",
              '    <ssd:Component name="controller" type="application/x-fmu-sharedlibrary" source="resources/FanucAM100iBController.fmu">']
-    lines += _connectors(ANGLES + SPEEDS, controller_outputs)
+    lines += _connectors(ANGLES + SPEEDS, controller_outputs, integers=[program.LINE])
     lines += _binding()
     lines += ["    </ssd:Component>",
               '    <ssd:Component name="robot" type="application/x-fmu-sharedlibrary" source="resources/FanucAM100iB.fmu">']
-    lines += _connectors(TORQUES, ROBOT_OUTPUTS)
+    lines += _connectors(TORQUES, robot_outputs)
     lines += _binding()
     lines += ["    </ssd:Component>", "  </ssd:Elements>", "  <ssd:Connections>"]
     for n in TORQUES:
@@ -177,19 +193,46 @@ def trajectory_duration(controller_fmu, parameters):
     return c.duration
 
 
+def program_parameters(controller_fmu, program_path, variant=DEFAULT_VARIANT, dwell_before=DWELL_BEFORE,
+                       dwell_after=DWELL_AFTER):
+    """(set name, {name: value}, stop time) of the system's parameter set for a program: the
+    variant's robot parameters, the robot's start pose (the controller's reference at time 0
+    for this program and variant), the program's text and the dwells; the stop time is the
+    controller's trajectory.duration. ProgramError when the program cannot run."""
+    name, values, _ = read_variant(variant)
+    own = {program.PROGRAM: program.read_program(program_path), "trajectory.dwellBefore": dwell_before,
+           "trajectory.dwellAfter": dwell_after}
+    clash = sorted(set(values) & (set(own) | set(INITIAL_ANGLES)))
+    if clash:
+        raise ValueError(f"variant {variant} sets {', '.join(clash)}, which ssp/generate.py sets from the program")
+    try:
+        controller = program.start_controller(str(controller_fmu), own[program.PROGRAM], dwell_before, dwell_after,
+                                              others=values)
+    except program.ProgramError as e:
+        raise program.ProgramError(f"{program_path}: {e}") from None
+    controller.close()
+    start = dict(zip(INITIAL_ANGLES, map(float, controller.start)))
+    return f"{name}.{pathlib.Path(program_path).stem}", {**values, **start, **own}, controller.duration
+
+
 def generate(robot_fmu, controller_fmu, out, no=1, step=STEP, override=1.0,
-             dwell_before=DWELL_BEFORE, dwell_after=DWELL_AFTER, variant=DEFAULT_VARIANT):
-    """Writes the .ssp; returns its path."""
+             dwell_before=DWELL_BEFORE, dwell_after=DWELL_AFTER, variant=DEFAULT_VARIANT, program_path=None):
+    """Writes the .ssp of experiment `no`, or of the program at `program_path`; returns its path."""
     out = pathlib.Path(out)
     out.parent.mkdir(parents=True, exist_ok=True)
     check_variant(robot_fmu, controller_fmu, variant)
-    set_name, values = parameters(no, variant, override, dwell_before, dwell_after)
-    # The controller's view of the set: the variant's robot parameters (the joint speed limits
-    # set the trajectory's duration) and its own.
-    stop = trajectory_duration(controller_fmu, {n: v for n, v in values.items() if n not in INITIAL_ANGLES})
+    if program_path is not None:
+        set_name, values, stop = program_parameters(controller_fmu, program_path, variant, dwell_before, dwell_after)
+        structure = ssd(pathlib.Path(program_path).name, stop, step, variant, programmed=True)
+    else:
+        set_name, values = parameters(no, variant, override, dwell_before, dwell_after)
+        # The controller's view of the set: the variant's robot parameters (the joint speed limits
+        # set the trajectory's duration) and its own.
+        stop = trajectory_duration(controller_fmu, {n: v for n, v in values.items() if n not in INITIAL_ANGLES})
+        structure = ssd(no, stop, step, variant)
     tmp = out.with_suffix(".ssp.tmp")
     with zipfile.ZipFile(tmp, "w", zipfile.ZIP_DEFLATED) as z:
-        z.writestr("SystemStructure.ssd", ssd(no, stop, step, variant))
+        z.writestr("SystemStructure.ssd", structure)
         z.writestr(SSV, ssv_text(values, set_name))
         z.write(robot_fmu, "resources/FanucAM100iB.fmu")
         z.write(controller_fmu, "resources/FanucAM100iBController.fmu")
@@ -203,14 +246,18 @@ def main(argv=None):
     p.add_argument("robot_fmu", metavar="ROBOT_FMU", help="the robot FMU (target/fmu/FanucAM100iB.fmu)")
     p.add_argument("controller_fmu", metavar="CONTROLLER_FMU",
                    help="the controller FMU (target/fmu/FanucAM100iBController.fmu)")
-    p.add_argument("--experiment", type=closed_loop.experiment_number, default=1,
+    p.add_argument("--experiment", type=closed_loop.experiment_number,
                    help="the paper's experiment, 1..11 (default 1)")
+    p.add_argument("--program", metavar="FILE.ls",
+                   help="a Fanuc TP program (.ls) for the controller FMU to play instead of an experiment")
     p.add_argument("--variant", default=DEFAULT_VARIANT,
                    help=f"the robot's parameter set for both FMUs: a name of ssp/variants/ "
                         f"({', '.join(variant_names())}; default {DEFAULT_VARIANT}) or the path of a .ssv")
     p.add_argument("--out", default=str(HERE.parent / "target" / "ssp" / f"{NAME}.ssp"),
                    help="the .ssp to write (default target/ssp/RobotWithController.ssp)")
     a = p.parse_args(argv)
+    if a.program is not None and a.experiment is not None:
+        program.fail(p.prog, "--program and --experiment: give one (a program or one of the paper's experiments)")
     try:
         closed_loop.check_fmus(a.robot_fmu, a.controller_fmu)
         check_variant(a.robot_fmu, a.controller_fmu, a.variant)
@@ -218,7 +265,10 @@ def main(argv=None):
         p.error(str(e))
     from fmpy.fmi1 import FMICallException
     try:
-        print(generate(a.robot_fmu, a.controller_fmu, a.out, a.experiment, variant=a.variant))
+        print(generate(a.robot_fmu, a.controller_fmu, a.out, a.experiment or 1, variant=a.variant,
+                       program_path=a.program))
+    except program.ProgramError as e:
+        program.fail(p.prog, f"--program {e}")
     except FMICallException as e:
         # The FMU has logged why (above); the call that failed says where.
         p.error(f"the controller FMU refused the parameter set of variant {a.variant} ({str(e).rstrip('.')}); its message above says "

@@ -28,13 +28,14 @@ import sys
 import numpy as np
 from libcosimpy.CosimExecution import CosimExecution
 from libcosimpy.CosimLogging import CosimLogLevel, log_output_level
+from libcosimpy.CosimEnums import CosimVariableType
 from libcosimpy.CosimObserver import CosimObserver
 
 HERE = pathlib.Path(__file__).resolve().parent
 sys.path.insert(0, str(HERE.parent / "examples" / "python"))
 sys.path.insert(0, str(HERE))
-from closed_loop import REFERENCES, ROBOT_OUTPUTS, TORQUES, to_result  # noqa: E402
-from run import DEFAULT_SSP, experiment_settings, main  # noqa: E402
+from closed_loop import to_result  # noqa: E402
+from run import DEFAULT_SSP, experiment_settings, main, recorded  # noqa: E402
 
 NANOSECONDS = 10**9
 
@@ -47,20 +48,30 @@ def run(path=DEFAULT_SSP):
     execution = CosimExecution.from_ssp_file(path, step_size=round(step * NANOSECONDS))
     observer = CosimObserver.create_last_value()
     execution.add_observer(observer)
-    recorded = [("robot", ROBOT_OUTPUTS), ("controller", TORQUES + REFERENCES)]
-    references = []
-    for component, names in recorded:
+    robot, controller = recorded(path)
+    # (slave index, its Real references, its Integer references, where each value goes in a row)
+    reads = []
+    for component, names in (("robot", robot), ("controller", controller)):
         index = execution.slave_index_from_instance_name(component)
-        by_name = {v.name.decode(): v.reference for v in execution.slave_variables(index)}
-        references.append((index, [by_name[n] for n in names]))
+        by_name = {v.name.decode(): v for v in execution.slave_variables(index)}
+        integers = [n for n in names if by_name[n].type == CosimVariableType.INTEGER.value]
+        reals = [n for n in names if n not in integers]
+        reads.append((index, [by_name[n].reference for n in reals], [by_name[n].reference for n in integers],
+                      [names.index(n) for n in reals + integers]))
     rows = []
     for k in range(1, math.ceil(stop / step - 1e-9) + 1):
         if not execution.step():
             raise RuntimeError(f"libcosim failed in the step to t = {k * step} s (its log says why)")
-        values = [observer.last_real_values(index, vrs) for index, vrs in references]
+        values = []
+        for index, reals, integers, order in reads:
+            got = list(observer.last_real_values(index, reals)) + (
+                list(observer.last_integer_values(index, integers)) if integers else [])
+            placed = np.empty(len(order))
+            placed[order] = got
+            values.append(placed)
         rows.append(np.concatenate([[execution.status().current_time / NANOSECONDS], *values]))
-    return to_result(np.array(rows))
+    return to_result(np.array(rows), ["time"] + robot + controller)
 
 
 if __name__ == "__main__":
-    main(run=run, description=__doc__)
+    main(run=run, description=__doc__, master="libcosim")

@@ -151,8 +151,12 @@ class Slave:
         try:
             self.fmu.terminate()
         finally:
-            self.fmu.freeInstance()
-            shutil.rmtree(self.dir, ignore_errors=True)
+            self.free()
+
+    def free(self):
+        """Frees the instance without fmi2Terminate (which an instance in the state Error refuses)."""
+        self.fmu.freeInstance()
+        shutil.rmtree(self.dir, ignore_errors=True)
 
 
 class FmuController:
@@ -167,7 +171,7 @@ class FmuController:
             self.duration = float(self.slave.get(["trajectory.duration"])[0])
             self.start = self.slave.get(REFERENCES)
         except BaseException:
-            self.slave.close()
+            self.slave.free()
             raise
 
     def output(self, t, angle, speed):

@@ -16,16 +16,20 @@ and prints the experiment's summary and a table of the moves (MOVE_COLUMNS): bui
 The figures of a move are taken over the samples where the controller's program.line is the
 move's line:
 - commanded TCP speed: the reference's cruise (largest reference.tcp.speed of the move);
-- speed: the largest |measured - cruise| / cruise over the samples where the reference speed is
-  within CRUISE_TOLERANCE of the cruise (outside the ramps), the measured speed being
-  |(tcp.vx, tcp.vy, tcp.vz)| of the robot;
+- speed: the largest |measured - cruise| / cruise over the samples where the reference speed
+  has been within CRUISE_TOLERANCE of the cruise for SETTLE (outside the ramps and the loop's
+  settling after the first), the measured speed being |(tcp.vx, tcp.vy, tcp.vz)| of the robot;
+  and the same over the whole cruise, settling included ("at ramp end": the 1 ms loop follows
+  a ramp's end a few ms late, weld.ls's 9.4 ms ramps to 10 mm/s by 3.7 % of the speed, gone
+  after 30 ms);
 - path: the largest distance of the robot's tcp.x/y/z from the programmed path, the line
   through the move's first and last reference points (L) or the circle through its first,
   middle and last (C), over every sample of the move (for a move that ends in CNT, whose
   reference leaves the path in the blend, the blended part counts too);
 - orientation: the largest angle of the rotation between the robot's tool frame (tcp.w/p/r)
   and the reference's (reference.tcp.w/p/r), over every sample of the move.
-J moves get the orientation only: they command joint speeds, not a TCP path or speed.
+J moves get the orientation only: they command joint speeds, not a TCP path or speed; so do
+WAITs (program.line is the WAIT's line while it runs, 0 in the dwells before and after).
 """
 import argparse
 import math
@@ -52,8 +56,11 @@ CONTROLLER_OUTPUTS = REFERENCE_POSE + [REFERENCE_SPEED, LINE]
 # largest (m/s). The controller holds exactly the commanded speed between the ramps, so this
 # only absorbs the rounding of the speed's evaluation.
 CRUISE_TOLERANCE = 1e-9
+# After the ramp up, the time the loop takes to settle on the cruise (s): three time constants
+# of the controller's 10 Hz PD feedback (1 / (2 pi 10 Hz) = 16 ms), as tests/physics/weld_program.rs.
+SETTLE = 0.05
 MOVE_COLUMNS = ["line", "kind", "start_s", "end_s", "commanded_speed_mm_s", "speed_deviation_rel",
-                "path_deviation_mm", "orientation_deg"]
+                "ramp_end_speed_deviation_rel", "path_deviation_mm", "orientation_deg"]
 
 
 class ProgramError(ValueError):
@@ -102,14 +109,15 @@ def run_program(robot_fmu, controller_fmu, text, step=STEP, ordering="sequential
 
 
 def move_kinds(text):
-    """{line number: 'J', 'L' or 'C'} of the motion lines of the program's /MN section."""
+    """{line number: 'J', 'L', 'C' or 'WAIT'} of the lines of the program's /MN section that
+    program.line names (its moves and waits)."""
     kinds, section = {}, None
     for raw in text.splitlines():
         line = raw.strip()
         if line.startswith("/"):
             section = line.split()[0]
             continue
-        m = re.match(r"(\d+)\s*:\s*([JLC])\s", line + " ")
+        m = re.match(r"(\d+)\s*:\s*([JLC]|WAIT)\s", line + " ")
         if section == "/MN" and m:
             kinds[int(m.group(1))] = m.group(2)
     return kinds
@@ -170,14 +178,19 @@ def moves(result, text):
     for line, i, j in runs(np.rint(result[LINE]).astype(int)):
         kind = kinds.get(line, "?")
         m = {"line": line, "kind": kind, "start_s": float(result["time"][i]), "end_s": float(result["time"][j - 1]),
-             "commanded_speed_mm_s": math.nan, "speed_deviation_rel": math.nan, "path_deviation_mm": math.nan,
+             "commanded_speed_mm_s": math.nan, "speed_deviation_rel": math.nan,
+             "ramp_end_speed_deviation_rel": math.nan, "path_deviation_mm": math.nan,
              "orientation_deg": math.degrees(float(np.max(rotation_angles(frame[i:j], planned[i:j]))))}
         if kind in "LC" and j - i >= 3:
             ref_speed = result[REFERENCE_SPEED][i:j]
             cruise = float(np.max(ref_speed))
             at_cruise = np.abs(ref_speed - cruise) <= CRUISE_TOLERANCE
+            t = result["time"][i:j]
+            settled = at_cruise & (t >= t[at_cruise][0] + SETTLE)
+            off = np.abs(speed[i:j] - cruise) / cruise
             m["commanded_speed_mm_s"] = 1e3 * cruise
-            m["speed_deviation_rel"] = float(np.max(np.abs(speed[i:j][at_cruise] - cruise))) / cruise
+            m["speed_deviation_rel"] = float(np.max(off[settled])) if settled.any() else math.nan
+            m["ramp_end_speed_deviation_rel"] = float(np.max(off[at_cruise]))
             ends = reference[i], reference[j - 1]
             distance = (line_distances(measured[i:j], *ends) if kind == "L"
                         else circle_distances(measured[i:j], ends[0], reference[(i + j) // 2], ends[1]))
@@ -204,13 +217,15 @@ def print_summary(s, out=None, master="FMU controller, 1 ms step"):
     out = out or sys.stdout
     print(f"program {s['experiment']} ({master}), {s['duration_s']:.3f} s:", file=out)
     experiment.print_figures(s, out)
-    print("  moves (speed: largest deviation outside the ramps; path: largest distance from the programmed "
-          "line or arc; orientation: largest angle from the reference):", file=out)
-    print("    line kind   from (s)     to (s)  speed (mm/s)  speed off (%)  path off (mm)  orientation off (deg)",
-          file=out)
+    print(f"  moves (speed: the reference's cruise; speed off: largest deviation from it outside the ramps, "
+          f"{SETTLE * 1e3:.0f} ms after the first, and from its start; path: largest distance from the "
+          "programmed line or arc; orientation: largest angle from the reference):", file=out)
+    print("    line kind   from (s)     to (s)  speed (mm/s)  speed off (%)  at ramp end (%)  path off (mm)"
+          "  orientation off (deg)", file=out)
     for m in s["moves"]:
         print(f"    {m['line']:>4} {m['kind']:>4} {m['start_s']:10.3f} {m['end_s']:10.3f}"
               f" {_cell(m['commanded_speed_mm_s'], '13.1f')} {_cell(100 * m['speed_deviation_rel'], '14.4f')}"
+              f" {_cell(100 * m['ramp_end_speed_deviation_rel'], '16.4f')}"
               f" {_cell(m['path_deviation_mm'], '14.5f')} {_cell(m['orientation_deg'], '22.5f')}", file=out)
 
 

@@ -72,7 +72,7 @@ def test_distances_from_a_line_and_a_circle():
 
 def test_move_kinds_are_read_from_the_main_section():
     text = (REPO / "examples" / "programs" / "weld.ls").read_text()
-    assert program.move_kinds(text) == {4: "J", 5: "J", 6: "L", 9: "L", 10: "L", 11: "C", 15: "L", 16: "J"}
+    assert program.move_kinds(text) == {4: "J", 5: "J", 6: "L", 9: "L", 10: "L", 11: "C", 14: "WAIT", 15: "L", 16: "J"}
 
 
 def profile(length):
@@ -123,9 +123,11 @@ def synthetic_run():
     seam = np.flatnonzero(lines == 9)
     arc_rows = np.flatnonzero(lines == 11)
     j_rows = np.flatnonzero(lines == 5)
-    # The seam: 0.3 % too fast at one cruise sample, 5 % at one ramp sample (not counted), 0.04 mm
-    # off the line in z in a ramp (counted: the path is checked over the whole move).
+    # The seam: 0.3 % too fast at one cruise sample, 2 % 10 ms into the cruise (only at the ramp's
+    # end: the loop settles), 5 % at one ramp sample (not counted), 0.04 mm off the line in z in a
+    # ramp (counted: the path is checked over the whole move).
     measured_speed[seam[len(seam) // 2]] *= 1.003
+    measured_speed[seam[round(RAMP / STEP) + 10]] *= 1.02
     measured_speed[seam[10]] *= 1.05
     result["tcp.z"][seam[5]] += 4e-5
     # The arc: 0.5 % too slow at a cruise sample, 0.02 mm outside the circle, 0.01 mm above it.
@@ -142,7 +144,8 @@ def synthetic_run():
     result["tcp.x"][j_rows] += 0.01
     measured_speed[j_rows] *= 2
     result["tcp.vy"] = measured_speed
-    return result, {5: (math.nan, math.nan, math.nan, 0.002), 9: (10.0, 0.003, 0.04, 0.01), 11: (10.0, 0.005, 0.02, 0.0)}
+    return result, {5: (math.nan, math.nan, math.nan, math.nan, 0.002), 9: (10.0, 0.003, 0.02, 0.04, 0.01),
+                    11: (10.0, 0.005, 0.005, 0.02, 0.0)}
 
 
 def test_moves_find_the_errors_put_in_and_only_them():
@@ -150,10 +153,9 @@ def test_moves_find_the_errors_put_in_and_only_them():
     moves = program.moves(result, (REPO / "examples" / "programs" / "weld.ls").read_text())
     assert [(m["line"], m["kind"]) for m in moves] == [(5, "J"), (9, "L"), (11, "C")]
     for m in moves:
-        speed, speed_off, path_off, orientation = expected[m["line"]]
-        got = (m["commanded_speed_mm_s"], m["speed_deviation_rel"], m["path_deviation_mm"], m["orientation_deg"])
-        np.testing.assert_allclose(got, (speed, speed_off, path_off, orientation), rtol=1e-6, atol=1e-9,
-                                   err_msg=f"line {m['line']}")
+        got = tuple(m[c] for c in ("commanded_speed_mm_s", "speed_deviation_rel", "ramp_end_speed_deviation_rel",
+                                   "path_deviation_mm", "orientation_deg"))
+        np.testing.assert_allclose(got, expected[m["line"]], rtol=1e-6, atol=1e-9, err_msg=f"line {m['line']}")
     assert moves[1]["start_s"] == result["time"][400] and moves[0]["end_s"] == result["time"][299]
 
 
@@ -168,5 +170,5 @@ def test_the_moves_table_prints_every_move(capsys):
     rows = [line.split() for line in capsys.readouterr().out.splitlines() if line.startswith("    ") and
             line.split()[0].isdigit()]
     assert [r[:2] for r in rows] == [["5", "J"], ["9", "L"], ["11", "C"]]
-    assert rows[0][4:7] == ["-", "-", "-"] and float(rows[0][7]) == pytest.approx(0.002, abs=1e-5)
-    assert [float(x) for x in rows[1][4:8]] == pytest.approx([10.0, 0.3, 0.04, 0.01], abs=1e-4)
+    assert rows[0][4:8] == ["-", "-", "-", "-"] and float(rows[0][8]) == pytest.approx(0.002, abs=1e-5)
+    assert [float(x) for x in rows[1][4:9]] == pytest.approx([10.0, 0.3, 2.0, 0.04, 0.01], abs=1e-4)

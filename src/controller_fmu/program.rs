@@ -95,7 +95,7 @@ pub struct Planned {
     text: String,
     params: RobotParams,
     /// The plan, or the message of its refusal (naming `trajectory.program` and the line).
-    pub plan: Result<MotionPlan, String>,
+    pub plan: Result<Arc<MotionPlan>, String>,
     /// The reader's warnings and the planner's notes, one line each, for the log.
     pub notes: Vec<String>,
 }
@@ -143,7 +143,7 @@ impl Planned {
         if let Ok(p) = &plan {
             notes.extend(p.notes().iter().map(|n| format!("trajectory.program: {n}")));
         }
-        Planned { text, params, plan: plan.map_err(|e| format!("trajectory.program {e}")), notes }
+        Planned { text, params, plan: plan.map(Arc::new).map_err(|e| format!("trajectory.program {e}")), notes }
     }
 }
 

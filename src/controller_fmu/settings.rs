@@ -8,6 +8,7 @@ use crate::parameters::{check_inertia_matrix, DEFAULT_SOLVER_STEP};
 use am100ib::control::{experiment, max_speeds, DEFAULT_BANDWIDTH_HZ};
 use am100ib::control::{ComputedTorque, Controller, Gains, Predictor, SampledController, Trajectory};
 use am100ib::robot::{RobotParams, Vec6};
+use std::sync::Arc;
 
 /// Defaults of the trajectory parameters: the dwells of `tests/physics/experiments.rs`.
 pub const DEFAULT_EXPERIMENT: i32 = 1;
@@ -85,7 +86,7 @@ impl Settings {
         if program::is_given(&self.program) {
             let planned = plans.plan(&self.program, &self.robot);
             let plan = planned.plan.as_ref().map_err(Clone::clone)?;
-            return Trajectory::program(plan.clone(), b, a).map_err(|e| e.to_string());
+            return Trajectory::program(Arc::clone(plan), b, a).map_err(|e| e.to_string());
         }
         let speeds = max_speeds(&self.robot);
         match self.experiment {

@@ -102,11 +102,18 @@ impl Trajectory {
     }
 
     /// A planned program, resting `dwell_before` s at its start and `dwell_after` s at its end.
-    pub fn program(plan: MotionPlan, dwell_before: f64, dwell_after: f64) -> Result<Self, ControlError> {
+    /// Given as an `Arc`, a plan kept elsewhere is shared, not copied (its samples are a
+    /// few hundred kB for a minute of Cartesian moves).
+    pub fn program(
+        plan: impl Into<Arc<MotionPlan>>,
+        dwell_before: f64,
+        dwell_after: f64,
+    ) -> Result<Self, ControlError> {
         check_dwell("the dwell before the motion", dwell_before)?;
         check_dwell("the dwell after the motion", dwell_after)?;
+        let plan = plan.into();
         let (start, stop, motion) = (*plan.start(), plan.stop(), plan.duration());
-        Ok(Trajectory { start, stop, dwell_before, motion, dwell_after, program: Some(Arc::new(plan)) })
+        Ok(Trajectory { start, stop, dwell_before, motion, dwell_after, program: Some(plan) })
     }
 
     /// The program, when the trajectory is one.
